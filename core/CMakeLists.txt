@@ -1,0 +1,24 @@
+# canyon_core: the point cloud, the math, the solver, the odometry pipeline, scan I/O and evaluation.
+# No backend code lives here; backends implement core/backend/backend.hpp.
+add_library(canyon_core
+  types/point_cloud.cpp
+  math/se3.cpp
+)
+add_library(canyon::core ALIAS canyon_core)
+target_include_directories(canyon_core PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/canyon>)
+target_link_libraries(canyon_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE liblzf::liblzf)
+target_compile_definitions(canyon_core PUBLIC CANYON_VERSION="${PROJECT_VERSION}"
+                           PRIVATE CANYON_GIT_REVISION="${CANYON_GIT_REVISION}")
+set_target_properties(canyon_core PROPERTIES OUTPUT_NAME canyon_core)
+
+# Each concern adds its own sources.
+add_subdirectory(registration)
+add_subdirectory(odometry)
+add_subdirectory(io)
+add_subdirectory(eval)
+
+install(TARGETS canyon_core EXPORT canyonTargets)
+install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/canyon/core
+        FILES_MATCHING PATTERN "*.hpp")

@@ -1,0 +1,70 @@
+#pragma once
+// Per-point covariance from its k nearest neighbours, and the regularisation G-ICP needs so that every
+// covariance is a thin disc (Segal et al. 2009, Sec. III-B; small_gicp's PLANE mode).
+#include "core/math/sym3_eigen.hpp"
+
+namespace canyon {
+
+enum class CovarianceRegularization : int {
+  kPlane = 0,          // eigenvalues replaced by (1e-3, 1, 1): the surface is assumed locally flat
+  kMinEigenvalue = 1,  // eigenvalues clamped to at least 1e-3 of the largest: keeps the shape, removes rank loss
+  kNone = 2,           // the raw sample covariance
+};
+
+// Rebuild S with new eigenvalues according to the regularisation mode.
+CANYON_HD Sym3f regularize_covariance(const Sym3d& S, CovarianceRegularization mode) {
+  if (mode == CovarianceRegularization::kNone) return cast_sym<float>(S);
+  double w[3];
+  Mat3<double> V;
+  eigen_sym3(S, w, V);
+  double e[3];
+  if (mode == CovarianceRegularization::kPlane) {
+    e[0] = 1e-3;
+    e[1] = 1.0;
+    e[2] = 1.0;
+  } else {
+    const double floor_value = fmax(w[2], 1e-12) * 1e-3;
+    for (int j = 0; j < 3; ++j) e[j] = fmax(w[j], floor_value);
+  }
+  Sym3d out{0, 0, 0, 0, 0, 0};
+#pragma unroll
+  for (int j = 0; j < 3; ++j) {
+    const double x = V.m[j], y = V.m[3 + j], z = V.m[6 + j];
+    out.xx += e[j] * x * x;
+    out.xy += e[j] * x * y;
+    out.xz += e[j] * x * z;
+    out.yy += e[j] * y * y;
+    out.yz += e[j] * y * z;
+    out.zz += e[j] * z * z;
+  }
+  return cast_sym<float>(out);
+}
+
+// Sample covariance of k points, accumulated in double relative to the query point so that float
+// coordinates tens of metres from the origin do not swamp centimetre-scale spreads.
+// `neighbor(i)` returns the i-th neighbour as a Vec3f.
+template <typename NeighborFn>
+CANYON_HD Sym3f covariance_from_neighbors(Vec3f query, int k, NeighborFn neighbor, CovarianceRegularization mode) {
+  double sx = 0, sy = 0, sz = 0;
+  Sym3d sq{0, 0, 0, 0, 0, 0};
+  for (int i = 0; i < k; ++i) {
+    const Vec3f p = neighbor(i);
+    const double dx = double(p.x) - query.x, dy = double(p.y) - query.y, dz = double(p.z) - query.z;
+    sx += dx;
+    sy += dy;
+    sz += dz;
+    sq.xx += dx * dx;
+    sq.xy += dx * dy;
+    sq.xz += dx * dz;
+    sq.yy += dy * dy;
+    sq.yz += dy * dz;
+    sq.zz += dz * dz;
+  }
+  const double inv = 1.0 / k;
+  const double mx = sx * inv, my = sy * inv, mz = sz * inv;
+  const Sym3d C{sq.xx * inv - mx * mx, sq.xy * inv - mx * my, sq.xz * inv - mx * mz,
+                sq.yy * inv - my * my, sq.yz * inv - my * mz, sq.zz * inv - mz * mz};
+  return regularize_covariance(C, mode);
+}
+
+}  // namespace canyon

@@ -1,0 +1,21 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# The real scans live beside the repository; tests skip with a printed reason when CANYON_DATA is unset.
+set(CANYON_TEST_DATA "$ENV{CANYON_DATA}")
+
+# canyon_test(NAME SOURCES...): one GoogleTest binary, its tests registered with CTest, run on 2 OpenMP threads.
+function(canyon_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE canyon canyon_test_support GTest::gtest GTest::gtest_main)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+                       PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2;CANYON_BIN_DIR=${PROJECT_BINARY_DIR}")
+endfunction()
+
+add_subdirectory(support)
+add_subdirectory(math)
+add_subdirectory(io)
+add_subdirectory(eval)
+add_subdirectory(registration)
+add_subdirectory(odometry)
+add_subdirectory(cli)

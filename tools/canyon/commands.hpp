@@ -1,0 +1,16 @@
+#pragma once
+// Each subcommand of the canyon CLI registers itself on the app; main() runs the chosen one and turns
+// every canyon error into a message on stderr and a non-zero exit code.
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace canyon::cli {
+
+using Command = std::function<int()>;
+
+// Each adds its subcommand to `app` and returns what runs it.
+Command add_odometry_command(CLI::App& app);
+Command add_register_command(CLI::App& app);
+Command add_eval_command(CLI::App& app);
+
+}  // namespace canyon::cli
