@@ -1,6 +1,6 @@
 #pragma once
 // The distribution-to-distribution residual of G-ICP (Segal et al. 2009, Eq. 2) and VGICP (Koide et al.
-// 2021, Eq. 5): r = mu_t - T p_s with the fused covariance C_t + R C_s R^T. The pose update is applied on the
+// 2021, Eq. 5): r = mu_t - T p_s with the fused covariance C_t + R C_s R^T, and point-to-point ICP. The pose update is applied on the
 // right, T <- T exp(dx) with dx = (omega, v), so dr/domega = R [p_s]x and dr/dv = -R.
 #include "core/math/linear_system.hpp"
 #include "core/math/rigid.hpp"
@@ -8,22 +8,14 @@
 
 namespace canyon {
 
-// Adds w * J^T Omega J, w * J^T Omega r and rho(r^T Omega r) of one correspondence to acc (in double).
-// Returns false when the fused covariance is singular, which only a malformed covariance can cause.
-CANYON_HD bool accumulate_gicp_factor(const Rigidf& T, Vec3f source_point, const Sym3f& source_cov,
-                                      Vec3f target_mean, const Sym3f& target_cov, const RobustKernel& kernel,
-                                      LinearSystem6& acc) {
-  const Vec3f q = apply(T, source_point);
-  const Vec3f r = target_mean - q;
-  const Sym3f fused = target_cov + rotate(T.R, source_cov);
-  Sym3f omega;
-  if (!inverse(fused, omega)) return false;
+// Adds w * J^T Omega J, w * J^T Omega r and rho(r^T Omega r) of the residual r = target - T p to acc.
+CANYON_HD void accumulate_weighted_residual(const Rigidf& T, Vec3f p, Vec3f r, const Sym3f& omega,
+                                            const RobustKernel& kernel, LinearSystem6& acc) {
   const Vec3f omega_r = mul(omega, r);
   const float e2 = dot(r, omega_r);
   const float w = robust_weight(kernel, e2);
 
-  // J = [R [p]x | -R]; column j of the rotation block is R (e_j x p)... written out as R * skew(p).
-  const Vec3f p = source_point;
+  // J = [R [p]x | -R].
   const Mat3<float>& R = T.R;
   float J[3][6];
 #pragma unroll
@@ -57,7 +49,25 @@ CANYON_HD bool accumulate_gicp_factor(const Rigidf& T, Vec3f source_point, const
   }
   acc.error += double(robust_cost(kernel, e2));
   acc.inliers += 1;
+}
+
+// G-ICP / VGICP: Omega = (C_t + R C_s R^T)^-1. Returns false (adding nothing) when the fused covariance is
+// singular, which only a malformed covariance can cause.
+CANYON_HD bool accumulate_gicp_factor(const Rigidf& T, Vec3f source_point, const Sym3f& source_cov,
+                                      Vec3f target_mean, const Sym3f& target_cov, const RobustKernel& kernel,
+                                      LinearSystem6& acc) {
+  const Sym3f fused = target_cov + rotate(T.R, source_cov);
+  Sym3f omega;
+  if (!inverse(fused, omega)) return false;
+  accumulate_weighted_residual(T, source_point, target_mean - apply(T, source_point), omega, kernel, acc);
   return true;
+}
+
+// Point-to-point ICP (Besl and McKay 1992): Omega = I.
+CANYON_HD void accumulate_point_to_point_factor(const Rigidf& T, Vec3f source_point, Vec3f target_point,
+                                                const RobustKernel& kernel, LinearSystem6& acc) {
+  const Sym3f identity{1, 0, 0, 1, 0, 1};
+  accumulate_weighted_residual(T, source_point, target_point - apply(T, source_point), identity, kernel, acc);
 }
 
 }  // namespace canyon

@@ -1,1 +1,5 @@
-target_sources(canyon_core PRIVATE)
+target_sources(canyon_core PRIVATE
+  methods.cpp
+  result.cpp
+  solver.cpp
+)

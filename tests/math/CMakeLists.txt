@@ -1,0 +1,1 @@
+canyon_test(test_math test_factors.cpp)

@@ -1,0 +1,1 @@
+canyon_test(test_synthetic_registration test_synthetic_registration.cpp)

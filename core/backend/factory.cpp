@@ -1,0 +1,46 @@
+// The run-time choice of backend. This file is compiled into the umbrella `canyon` library, which links
+// every backend that was built; canyon_core itself knows none of them.
+#include <iostream>
+
+#include "core/backend/backend.hpp"
+#include "core/types/error.hpp"
+#include "cpu/cpu_backend.hpp"
+#if CANYON_HAVE_CUDA
+#include "cuda/cuda_backend.hpp"
+#endif
+
+namespace canyon {
+
+BackendKind parse_backend_kind(const std::string& name) {
+  if (name == "auto") return BackendKind::kAuto;
+  if (name == "cpu") return BackendKind::kCpu;
+  if (name == "cuda" || name == "gpu") return BackendKind::kCuda;
+  throw InputError("unknown backend '" + name + "' (expected auto, cpu or cuda)");
+}
+
+bool cuda_backend_available(std::string* why_not) {
+#if CANYON_HAVE_CUDA
+  return cuda::device_available(why_not);
+#else
+  if (why_not) *why_not = "this build of canyon has no CUDA backend (configured without a CUDA compiler)";
+  return false;
+#endif
+}
+
+std::unique_ptr<Backend> make_backend(BackendKind kind, int threads) {
+  if (kind == BackendKind::kCpu) return std::make_unique<cpu::CpuBackend>(threads);
+  std::string why;
+  const bool gpu = cuda_backend_available(&why);
+  if (kind == BackendKind::kCuda && !gpu) throw BackendError("--backend cuda: " + why);
+  if (!gpu) {
+    std::cerr << "canyon: notice: no usable GPU (" << why << "); using the CPU backend\n";
+    return std::make_unique<cpu::CpuBackend>(threads);
+  }
+#if CANYON_HAVE_CUDA
+  return cuda::make_cuda_backend();
+#else
+  return std::make_unique<cpu::CpuBackend>(threads);
+#endif
+}
+
+}  // namespace canyon

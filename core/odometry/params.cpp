@@ -1,0 +1,148 @@
+#include "core/odometry/params.hpp"
+
+#include <fstream>
+
+#include "core/registration/methods.hpp"
+#include "core/types/error.hpp"
+
+namespace canyon {
+namespace {
+
+using nlohmann::json;
+
+const char* regularization_name(CovarianceRegularization r) {
+  switch (r) {
+    case CovarianceRegularization::kPlane: return "plane";
+    case CovarianceRegularization::kMinEigenvalue: return "min_eigenvalue";
+    case CovarianceRegularization::kNone: return "none";
+  }
+  return "plane";
+}
+
+CovarianceRegularization parse_regularization(const std::string& s, const std::string& source) {
+  if (s == "plane") return CovarianceRegularization::kPlane;
+  if (s == "min_eigenvalue") return CovarianceRegularization::kMinEigenvalue;
+  if (s == "none") return CovarianceRegularization::kNone;
+  throw InputError(source + ": covariance.regularization must be plane, min_eigenvalue or none, got '" + s + "'");
+}
+
+// Reads j[key] into out when present, with a message naming the key on a type mismatch.
+template <typename T>
+void read(const json& j, const char* key, T& out, const std::string& source, const std::string& prefix) {
+  if (!j.contains(key)) return;
+  try {
+    out = j.at(key).get<T>();
+  } catch (const json::exception&) {
+    throw InputError(source + ": '" + prefix + key + "' has the wrong type (" + j.at(key).dump() + ")");
+  }
+}
+
+void reject_unknown(const json& j, std::initializer_list<const char*> keys, const std::string& source,
+                    const std::string& prefix) {
+  if (!j.is_object()) throw InputError(source + ": '" + prefix + "' must be an object");
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    bool known = false;
+    for (const char* k : keys) known = known || it.key() == k;
+    if (!known) throw InputError(source + ": unknown parameter '" + prefix + it.key() + "'");
+  }
+}
+
+}  // namespace
+
+json to_json(const OdometryParams& p) {
+  return {
+      {"method", p.method},
+      {"downsample", {{"leaf", p.downsample.leaf}, {"min_range", p.downsample.min_range},
+                      {"max_range", p.downsample.max_range}}},
+      {"covariance", {{"k", p.covariance.k}, {"regularization", regularization_name(p.covariance.regularization)}}},
+      {"voxel_resolution", p.voxel_resolution},
+      {"neighbor_voxels", p.neighbor_voxels},
+      {"max_correspondence_distance", p.max_correspondence_distance},
+      {"huber_delta", p.huber_delta},
+      {"solver", {{"max_iterations", p.solver.max_iterations}, {"levenberg_marquardt", p.solver.levenberg_marquardt},
+                  {"initial_lambda", p.solver.initial_lambda}, {"max_inner_iterations", p.solver.max_inner_iterations},
+                  {"rotation_epsilon", p.solver.rotation_epsilon},
+                  {"translation_epsilon", p.solver.translation_epsilon}}},
+      {"deskew", p.deskew},
+      {"scan_to_model", p.scan_to_model},
+      {"keyframes", {{"translation", p.keyframes.translation}, {"rotation_deg", p.keyframes.rotation_deg},
+                     {"window", p.keyframes.window}}},
+  };
+}
+
+void update_from_json(OdometryParams& p, const json& j, const std::string& source) {
+  reject_unknown(j, {"method", "downsample", "covariance", "voxel_resolution", "neighbor_voxels",
+                     "max_correspondence_distance", "huber_delta", "solver", "deskew", "scan_to_model", "keyframes"},
+                 source, "");
+  read(j, "method", p.method, source, "");
+  if (j.contains("downsample")) {
+    const json& d = j["downsample"];
+    reject_unknown(d, {"leaf", "min_range", "max_range"}, source, "downsample.");
+    read(d, "leaf", p.downsample.leaf, source, "downsample.");
+    read(d, "min_range", p.downsample.min_range, source, "downsample.");
+    read(d, "max_range", p.downsample.max_range, source, "downsample.");
+  }
+  if (j.contains("covariance")) {
+    const json& c = j["covariance"];
+    reject_unknown(c, {"k", "regularization"}, source, "covariance.");
+    read(c, "k", p.covariance.k, source, "covariance.");
+    std::string reg = regularization_name(p.covariance.regularization);
+    read(c, "regularization", reg, source, "covariance.");
+    p.covariance.regularization = parse_regularization(reg, source);
+  }
+  read(j, "voxel_resolution", p.voxel_resolution, source, "");
+  read(j, "neighbor_voxels", p.neighbor_voxels, source, "");
+  read(j, "max_correspondence_distance", p.max_correspondence_distance, source, "");
+  read(j, "huber_delta", p.huber_delta, source, "");
+  if (j.contains("solver")) {
+    const json& s = j["solver"];
+    reject_unknown(s, {"max_iterations", "levenberg_marquardt", "initial_lambda", "max_inner_iterations",
+                       "rotation_epsilon", "translation_epsilon"},
+                   source, "solver.");
+    read(s, "max_iterations", p.solver.max_iterations, source, "solver.");
+    read(s, "levenberg_marquardt", p.solver.levenberg_marquardt, source, "solver.");
+    read(s, "initial_lambda", p.solver.initial_lambda, source, "solver.");
+    read(s, "max_inner_iterations", p.solver.max_inner_iterations, source, "solver.");
+    read(s, "rotation_epsilon", p.solver.rotation_epsilon, source, "solver.");
+    read(s, "translation_epsilon", p.solver.translation_epsilon, source, "solver.");
+  }
+  read(j, "deskew", p.deskew, source, "");
+  read(j, "scan_to_model", p.scan_to_model, source, "");
+  if (j.contains("keyframes")) {
+    const json& k = j["keyframes"];
+    reject_unknown(k, {"translation", "rotation_deg", "window"}, source, "keyframes.");
+    read(k, "translation", p.keyframes.translation, source, "keyframes.");
+    read(k, "rotation_deg", p.keyframes.rotation_deg, source, "keyframes.");
+    read(k, "window", p.keyframes.window, source, "keyframes.");
+  }
+}
+
+void update_from_file(OdometryParams& params, const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError("config " + path.string() + ": cannot open");
+  json j;
+  try {
+    j = json::parse(in);
+  } catch (const json::parse_error& e) {
+    throw InputError("config " + path.string() + ": not valid JSON (" + e.what() + ")");
+  }
+  if (j.contains("parameters") && j["parameters"].is_object()) j = j["parameters"];
+  update_from_json(params, j, "config " + path.string());
+}
+
+void validate(const OdometryParams& p) {
+  find_method(p.method);
+  auto fail = [](const std::string& what) { throw InputError("invalid parameter: " + what); };
+  if (!(p.downsample.leaf >= 0.0f)) fail("downsample.leaf must be >= 0");
+  if (!(p.downsample.min_range >= 0.0f) || !(p.downsample.max_range > p.downsample.min_range))
+    fail("downsample ranges need 0 <= min_range < max_range");
+  if (p.covariance.k < 3 || p.covariance.k > 64) fail("covariance.k must be in 3..64");
+  if (!(p.voxel_resolution > 0.0f)) fail("voxel_resolution must be > 0");
+  if (p.neighbor_voxels != 1 && p.neighbor_voxels != 7 && p.neighbor_voxels != 27) fail("neighbor_voxels must be 1, 7 or 27");
+  if (!(p.max_correspondence_distance > 0.0f)) fail("max_correspondence_distance must be > 0");
+  if (!(p.huber_delta >= 0.0f)) fail("huber_delta must be >= 0");
+  if (p.solver.max_iterations < 1) fail("solver.max_iterations must be >= 1");
+  if (p.keyframes.window < 1) fail("keyframes.window must be >= 1");
+}
+
+}  // namespace canyon

@@ -1,0 +1,41 @@
+#pragma once
+// Every parameter of the odometry pipeline, with named defaults. The defaults follow small_gicp's
+// benchmark settings (leaf 0.25 m, k = 10, max correspondence 1 m, VGICP voxel 1 m).
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "core/backend/backend.hpp"
+#include "core/registration/solver.hpp"
+
+namespace canyon {
+
+struct KeyframeParams {
+  double translation = 1.0;   // m: a new keyframe once the sensor moved this far from the last one...
+  double rotation_deg = 10.0;  // ...or turned this much
+  int window = 20;            // keyframes kept in the local map
+};
+
+struct OdometryParams {
+  std::string method = "gicp";
+  DownsampleParams downsample{0.25f, 0.5f, 120.0f};
+  CovarianceParams covariance{10, CovarianceRegularization::kPlane};
+  float voxel_resolution = 1.0f;
+  int neighbor_voxels = 1;
+  float max_correspondence_distance = 1.0f;
+  float huber_delta = 0.0f;  // 0: no robust kernel
+  SolverParams solver;
+  bool deskew = false;         // undistort each scan from its per-point times, constant velocity
+  bool scan_to_model = false;  // register to a local map of keyframes instead of the previous scan
+  KeyframeParams keyframes;
+};
+
+nlohmann::json to_json(const OdometryParams& params);
+// Keys present in `j` override `params`; an unknown key or a wrong type is an InputError naming `source`.
+void update_from_json(OdometryParams& params, const nlohmann::json& j, const std::string& source);
+// A JSON config file, as written by to_json (e.g. the "parameters" object of a summary.json).
+void update_from_file(OdometryParams& params, const std::filesystem::path& path);
+// Throws InputError when a value is out of range (negative leaf, k < 3, neighbour voxels not 1/7/27, ...).
+void validate(const OdometryParams& params);
+
+}  // namespace canyon

@@ -1,0 +1,86 @@
+#include "core/registration/solver.hpp"
+
+#include <cmath>
+
+#include "core/types/error.hpp"
+
+namespace canyon {
+namespace {
+
+bool finite(const LinearSystem6& s) {
+  for (double h : s.H) {
+    if (!std::isfinite(h)) return false;
+  }
+  for (double b : s.b) {
+    if (!std::isfinite(b)) return false;
+  }
+  return std::isfinite(s.error);
+}
+
+bool small_update(const Vector6d& dx, const SolverParams& p) {
+  return dx.head<3>().norm() < p.rotation_epsilon && dx.tail<3>().norm() < p.translation_epsilon;
+}
+
+}  // namespace
+
+RegistrationResult align(Backend& backend, const BackendTarget& target, const BackendCloud& source,
+                         const Eigen::Isometry3d& initial_guess, const CorrespondenceParams& correspondence,
+                         const SolverParams& solver) {
+  RegistrationResult result;
+  Eigen::Isometry3d T = initial_guess;
+  LinearSystem6 system = backend.linearize(target, source, to_rigidf(T), correspondence);
+  double lambda = solver.initial_lambda;
+
+  for (int iteration = 0; iteration < solver.max_iterations; ++iteration) {
+    if (!finite(system)) throw InputError("registration produced a non-finite system (NaN in the input?)");
+    if (system.inliers < 6) break;  // fewer correspondences than unknowns: keep the last pose
+    const Matrix6d H = to_matrix(system);
+    const Vector6d b = to_vector(system);
+    result.iterations = iteration + 1;
+
+    if (!solver.levenberg_marquardt) {
+      const Vector6d dx = H.ldlt().solve(-b);
+      if (!dx.allFinite()) break;
+      T = orthonormalized(T * se3_exp(dx));
+      system = backend.linearize(target, source, to_rigidf(T), correspondence);
+      if (small_update(dx, solver)) {
+        result.converged = true;
+        break;
+      }
+      continue;
+    }
+
+    // Levenberg-Marquardt: accept an update only if it does not raise the error; otherwise damp harder.
+    // A proposed update below the thresholds means we are at the minimum (to float resolution): stop.
+    bool accepted = false;
+    bool converged = false;  // the first proposal is below the thresholds
+    for (int inner = 0; inner < solver.max_inner_iterations; ++inner) {
+      const Vector6d dx = (H + lambda * Matrix6d::Identity()).ldlt().solve(-b);
+      if (!dx.allFinite()) break;
+      converged = inner == 0 && small_update(dx, solver);
+      const Eigen::Isometry3d candidate = orthonormalized(T * se3_exp(dx));
+      const LinearSystem6 next = backend.linearize(target, source, to_rigidf(candidate), correspondence);
+      if (next.inliers >= 6 && next.error <= system.error) {
+        T = candidate;
+        system = next;
+        lambda = std::max(lambda * 0.1, 1e-10);
+        accepted = true;
+        break;
+      }
+      if (converged) break;
+      lambda *= 10.0;
+    }
+    if (converged || !accepted) {
+      // Either the update fell below the thresholds, or no step, however damped, lowers the error: a
+      // minimum to the resolution of the float residuals.
+      result.converged = true;
+      break;
+    }
+  }
+
+  result.T_target_source = T;
+  set_system(result, system);
+  return result;
+}
+
+}  // namespace canyon

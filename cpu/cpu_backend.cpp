@@ -1,0 +1,88 @@
+#include "cpu/cpu_backend.hpp"
+
+#include <omp.h>
+
+#include "core/types/error.hpp"
+#include "cpu/covariances.hpp"
+#include "cpu/cpu_types.hpp"
+#include "cpu/downsample.hpp"
+#include "cpu/linearize.hpp"
+
+namespace canyon::cpu {
+namespace {
+
+const CpuCloud& as_cpu(const BackendCloud& c) {
+  const auto* p = dynamic_cast<const CpuCloud*>(&c);
+  if (!p) throw BackendError("cpu backend: the cloud was made by another backend");
+  return *p;
+}
+
+// The parts moved into the target frame, covariances rotated with them.
+PointCloud merge_parts(const std::vector<TargetPart>& parts, bool with_covariances) {
+  PointCloud merged;
+  std::size_t total = 0;
+  for (const auto& part : parts) total += part.cloud->size();
+  merged.points.reserve(total);
+  if (with_covariances) merged.covariances.reserve(total);
+  for (const auto& part : parts) {
+    const PointCloud& c = as_cpu(*part.cloud).cloud;
+    const Rigidf& T = part.T_target_part;
+    for (std::size_t i = 0; i < c.size(); ++i) {
+      merged.points.push_back(apply(T, c.points[i]));
+      if (with_covariances) merged.covariances.push_back(rotate(T.R, c.covariances[i]));
+    }
+  }
+  return merged;
+}
+
+}  // namespace
+
+CpuBackend::CpuBackend(int threads) : threads_(threads > 0 ? threads : omp_get_max_threads()) {}
+
+std::unique_ptr<BackendCloud> CpuBackend::upload(const PointCloud& cloud) {
+  PointCloud c;
+  c.points = cloud.points;
+  c.covariances = cloud.covariances;
+  return std::make_unique<CpuCloud>(std::move(c));
+}
+
+PointCloud CpuBackend::download(const BackendCloud& cloud) { return as_cpu(cloud).cloud; }
+
+std::unique_ptr<BackendCloud> CpuBackend::downsample(const BackendCloud& cloud, const DownsampleParams& params) {
+  return std::make_unique<CpuCloud>(cpu::downsample(as_cpu(cloud).cloud, params, threads_));
+}
+
+void CpuBackend::estimate_covariances(BackendCloud& cloud, const CovarianceParams& params) {
+  auto* c = dynamic_cast<CpuCloud*>(&cloud);
+  if (!c) throw BackendError("cpu backend: the cloud was made by another backend");
+  cpu::estimate_covariances(c->cloud, params, threads_);
+}
+
+std::unique_ptr<BackendTarget> CpuBackend::build_target(const std::vector<TargetPart>& parts,
+                                                        const TargetParams& params) {
+  bool covariances = true;
+  for (const auto& part : parts) covariances = covariances && part.cloud->has_covariances();
+  if (params.kind == TargetKind::kVoxelMap) {
+    if (!covariances) throw BackendError("cpu backend: a voxel map needs clouds with covariances");
+    return std::make_unique<CpuVoxelMapTarget>(
+        build_voxel_map(merge_parts(parts, true), params.voxel_resolution, threads_));
+  }
+  return std::make_unique<CpuKdTreeTarget>(merge_parts(parts, covariances));
+}
+
+LinearSystem6 CpuBackend::linearize(const BackendTarget& target, const BackendCloud& source,
+                                    const Rigidf& T_target_source, const CorrespondenceParams& params) {
+  const PointCloud& src = as_cpu(source).cloud;
+  const bool needs_cov = params.factor == FactorKind::kGicp;
+  if (needs_cov && !src.has_covariances()) throw BackendError("cpu backend: G-ICP needs source covariances");
+  if (const auto* kd = dynamic_cast<const CpuKdTreeTarget*>(&target)) {
+    if (needs_cov && !kd->cloud.has_covariances()) throw BackendError("cpu backend: G-ICP needs target covariances");
+    return cpu::linearize(*kd, src, T_target_source, params, threads_);
+  }
+  if (const auto* vm = dynamic_cast<const CpuVoxelMapTarget*>(&target)) {
+    return cpu::linearize(*vm, src, T_target_source, params, threads_);
+  }
+  throw BackendError("cpu backend: the target was made by another backend");
+}
+
+}  // namespace canyon::cpu

@@ -1,0 +1,91 @@
+// Known transforms recovered on a simulated street: the scene is swept from two poses and the source is
+// registered to the target from the truth perturbed by up to 0.3 m and 3 degrees.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "core/odometry/register_scans.hpp"
+#include "tests/support/backends.hpp"
+#include "tests/support/pose_error.hpp"
+#include "tests/support/synthetic_scene.hpp"
+
+namespace canyon {
+namespace {
+
+struct Case {
+  std::string method;
+  std::string backend;
+  double noise;             // range noise sigma, m
+  double tol_translation;   // m
+  double tol_rotation_deg;  // deg
+};
+
+std::string case_name(const testing::TestParamInfo<Case>& info) {
+  return info.param.method + "_" + info.param.backend + (info.param.noise > 0 ? "_noisy" : "_exact");
+}
+
+class SyntheticRegistration : public testing::TestWithParam<Case> {};
+
+TEST_P(SyntheticRegistration, RecoversKnownTransform) {
+  const Case c = GetParam();
+  OdometryParams params;
+  CANYON_TEST_BACKEND(backend, c.backend);
+  const test::SyntheticScene scene = test::make_street_scene(7);
+  std::mt19937 rng(42);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  params.method = c.method;
+
+  for (int trial = 0; trial < 4; ++trial) {
+    Eigen::Isometry3d T_world_target = Eigen::Isometry3d::Identity();
+    T_world_target.translation() = Eigen::Vector3d(-20.0 + 40.0 * u(rng), 0.5 * (u(rng) - 0.5), 1.8);
+    T_world_target.linear() = Eigen::AngleAxisd(0.2 * (u(rng) - 0.5), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    // A frame's worth of car motion: about a metre forward and a degree or two of yaw, with pitch and roll.
+    Eigen::Isometry3d motion = Eigen::Isometry3d::Identity();
+    motion.translation() = Eigen::Vector3d(0.8 + 0.4 * u(rng), 0.2 * (u(rng) - 0.5), 0.05 * (u(rng) - 0.5));
+    motion.linear() = (Eigen::AngleAxisd(0.04 * (u(rng) - 0.5), Eigen::Vector3d::UnitZ()) *
+                       Eigen::AngleAxisd(0.01 * (u(rng) - 0.5), Eigen::Vector3d::UnitY()) *
+                       Eigen::AngleAxisd(0.01 * (u(rng) - 0.5), Eigen::Vector3d::UnitX()))
+                          .toRotationMatrix();
+    const Eigen::Isometry3d T_world_source = T_world_target * motion;
+
+    // An HDL-64E-like pattern (64 rings, 0.1 degree columns). With 32 rings the two sweeps sample the ground
+    // so differently that the G-ICP minimum itself moves by 0.05-0.15 degrees (measured), which would hide
+    // the solver's precision that this test checks.
+    test::SweepParams sweep;
+    sweep.rings = 64;
+    sweep.min_elevation_deg = -24.8;
+    sweep.max_elevation_deg = 2.0;
+    sweep.columns = 3600;
+    sweep.range_noise = c.noise;
+    sweep.seed = 100 + trial;
+    const PointCloud target = test::scan_scene(scene, T_world_target, sweep);
+    sweep.seed = 200 + trial;
+    const PointCloud source = test::scan_scene(scene, T_world_source, sweep);
+
+    const Eigen::Isometry3d truth = T_world_target.inverse() * T_world_source;
+    const Eigen::Isometry3d guess = truth * test::random_perturbation(rng, 0.3 * u(rng), 3.0 * u(rng));
+    const RegistrationResult r = register_scans(*backend, target, source, guess, params);
+    const test::PoseError e = test::pose_error(truth, r.T_target_source);
+    EXPECT_TRUE(r.converged) << "trial " << trial;
+    EXPECT_LT(e.translation, c.tol_translation) << "trial " << trial << " iterations " << r.iterations;
+    EXPECT_LT(e.rotation_deg, c.tol_rotation_deg) << "trial " << trial << " iterations " << r.iterations;
+    std::printf("[%s/%s noise %.2f] trial %d: %.2f mm %.4f deg, %d iterations\n", c.method.c_str(),
+                c.backend.c_str(), c.noise, trial, e.translation * 1e3, e.rotation_deg, r.iterations);
+  }
+}
+
+std::vector<Case> cases() {
+  std::vector<Case> out;
+  for (const std::string& b : test::test_backends()) {
+    out.push_back({"gicp", b, 0.0, 0.002, 0.02});
+    out.push_back({"vgicp", b, 0.0, 0.005, 0.05});
+    out.push_back({"gicp", b, 0.02, 0.02, 0.1});
+    out.push_back({"vgicp", b, 0.02, 0.02, 0.1});
+  }
+  return out;
+}
+
+INSTANTIATE_TEST_SUITE_P(MethodsByBackend, SyntheticRegistration, testing::ValuesIn(cases()), case_name);
+
+}  // namespace
+}  // namespace canyon
