@@ -1,1 +1,22 @@
-target_sources(canyon_core PRIVATE)
+# Scan, sequence and trajectory files. Internal helpers live in detail/; the public API is the three headers here.
+target_sources(canyon_core PRIVATE
+  file_bytes.cpp
+  number_text.cpp
+  text_lines.cpp
+  scalar_field.cpp
+  field_roles.cpp
+  point_times.cpp
+  cloud_assembly.cpp
+  ascii_records.cpp
+  output_fields.cpp
+  pcd_header.cpp
+  pcd_reader.cpp
+  pcd_writer.cpp
+  ply_header.cpp
+  ply_reader.cpp
+  ply_writer.cpp
+  kitti_bin.cpp
+  scan_io.cpp
+  trajectory_io.cpp
+  sequence.cpp
+)

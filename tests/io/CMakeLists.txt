@@ -1,0 +1,15 @@
+# I/O tests: generated files for every format and failure, plus the real scans in $CANYON_DATA.
+add_library(canyon_io_test_fixtures STATIC io_fixtures.cpp)
+target_link_libraries(canyon_io_test_fixtures PUBLIC canyon canyon_test_support GTest::gtest)
+
+canyon_test(test_scan_io test_scan_round_trip.cpp test_pcd_fields.cpp test_ply_fields.cpp test_malformed_scans.cpp)
+target_link_libraries(test_scan_io PRIVATE canyon_io_test_fixtures liblzf::liblzf)
+
+canyon_test(test_real_scans test_real_scans.cpp)
+target_link_libraries(test_real_scans PRIVATE canyon_io_test_fixtures)
+
+canyon_test(test_sequence_io test_sequence.cpp)
+target_link_libraries(test_sequence_io PRIVATE canyon_io_test_fixtures)
+
+canyon_test(test_trajectory_io test_trajectory_io.cpp)
+target_link_libraries(test_trajectory_io PRIVATE canyon_io_test_fixtures)

@@ -1,0 +1,146 @@
+#include "core/io/trajectory_io.hpp"
+
+#include <cmath>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/io/detail/file_bytes.hpp"
+#include "core/io/detail/number_text.hpp"
+#include "core/io/detail/text_lines.hpp"
+
+namespace canyon {
+namespace {
+
+using namespace io_detail;
+using Words = std::vector<std::string_view>;
+
+[[noreturn]] void fail_line(const std::filesystem::path& file, std::size_t line, const std::string& problem) {
+  throw_file_error(file, "line " + std::to_string(line) + ": " + problem);
+}
+
+std::vector<double> parse_values(const Words& words, std::size_t first, const std::filesystem::path& file,
+                                 std::size_t line) {
+  std::vector<double> values;
+  for (std::size_t k = first; k < words.size(); ++k) {
+    double v = 0.0;
+    if (!parse_number(words[k], v)) fail_line(file, line, "'" + std::string(words[k]) + "' is not a number");
+    if (!std::isfinite(v)) fail_line(file, line, "non-finite value '" + std::string(words[k]) + "'");
+    values.push_back(v);
+  }
+  return values;
+}
+
+// The top 3x4 of a transform, row-major, as KITTI stores it.
+Eigen::Isometry3d from_rows(const std::vector<double>& v) {
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 4; ++c) pose.matrix()(r, c) = v[4 * r + c];
+  }
+  return pose;
+}
+
+// Calls on_line(words, line_number) for each line that is not blank or a '#' comment.
+template <typename OnLine>
+void for_each_data_line(const std::string& text, OnLine on_line) {
+  TextLines lines(text);
+  std::string_view line;
+  Words words;
+  while (lines.next(line)) {
+    split_words(line, words);
+    if (words.empty() || words[0][0] == '#') continue;
+    on_line(words, lines.line_number());
+  }
+}
+
+Trajectory read_kitti(const std::filesystem::path& file, const std::string& text) {
+  Trajectory trajectory;
+  for_each_data_line(text, [&](const Words& words, std::size_t line) {
+    if (words.size() != 12) {
+      fail_line(file, line, "expected 12 numbers (the row-major top 3x4 of a pose), found " + std::to_string(words.size()));
+    }
+    trajectory.push_back(static_cast<double>(trajectory.size()), from_rows(parse_values(words, 0, file, line)));
+  });
+  return trajectory;
+}
+
+Trajectory read_tum(const std::filesystem::path& file, const std::string& text) {
+  Trajectory trajectory;
+  for_each_data_line(text, [&](const Words& words, std::size_t line) {
+    if (words.size() != 8) {
+      fail_line(file, line, "expected 8 numbers (stamp x y z qx qy qz qw), found " + std::to_string(words.size()));
+    }
+    const std::vector<double> v = parse_values(words, 0, file, line);
+    Eigen::Quaterniond q(v[7], v[4], v[5], v[6]);
+    if (q.norm() < 1e-9) fail_line(file, line, "the quaternion has zero length");
+    q.normalize();
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.linear() = q.toRotationMatrix();
+    pose.translation() = Eigen::Vector3d(v[1], v[2], v[3]);
+    trajectory.push_back(v[0], pose);
+  });
+  return trajectory;
+}
+
+}  // namespace
+
+Trajectory read_trajectory(const std::filesystem::path& path, TrajectoryFormat format) {
+  const std::string text = read_file_bytes(path);
+  Trajectory trajectory = format == TrajectoryFormat::kKitti ? read_kitti(path, text) : read_tum(path, text);
+  if (trajectory.empty()) throw_file_error(path, "no poses in the file");
+  return trajectory;
+}
+
+void write_trajectory(const std::filesystem::path& path, const Trajectory& trajectory, TrajectoryFormat format) {
+  if (format == TrajectoryFormat::kTum && trajectory.stamps.size() != trajectory.poses.size()) {
+    throw_file_error(path, "the trajectory has " + std::to_string(trajectory.stamps.size()) + " stamps for " +
+                               std::to_string(trajectory.poses.size()) + " poses");
+  }
+  std::string out;
+  for (std::size_t i = 0; i < trajectory.size(); ++i) {
+    const Eigen::Isometry3d& pose = trajectory.poses[i];
+    if (format == TrajectoryFormat::kKitti) {
+      for (int r = 0; r < 3; ++r) {
+        for (int c = 0; c < 4; ++c) {
+          if (r + c > 0) out += ' ';
+          append_number(out, pose.matrix()(r, c));
+        }
+      }
+    } else {
+      const Eigen::Quaterniond q(pose.linear());
+      append_fixed(out, trajectory.stamps[i]);
+      for (double v : {pose.translation().x(), pose.translation().y(), pose.translation().z(), q.x(), q.y(), q.z(), q.w()}) {
+        out += ' ';
+        append_number(out, v);
+      }
+    }
+    out += '\n';
+  }
+  write_file_bytes(path, out);
+}
+
+// A full KITTI calib.txt labels every matrix ("P0:", ..., "Tr:"); evo's example holds Tr's 12 numbers alone.
+Eigen::Isometry3d read_kitti_calibration(const std::filesystem::path& path) {
+  const std::string text = read_file_bytes(path);
+  std::optional<std::vector<double>> tr;
+  std::vector<double> bare;
+  for_each_data_line(text, [&](const Words& words, std::size_t line) {
+    const bool labelled = words[0].back() == ':';
+    if (labelled && words[0] != "Tr:") return;
+    const std::vector<double> values = parse_values(words, labelled ? 1 : 0, path, line);
+    if (!labelled) {
+      bare.insert(bare.end(), values.begin(), values.end());
+      return;
+    }
+    if (values.size() != 12) fail_line(path, line, "Tr: takes 12 numbers, found " + std::to_string(values.size()));
+    if (tr) fail_line(path, line, "a second Tr: line");
+    tr = values;
+  });
+  if (!tr && bare.size() != 12) {
+    throw_file_error(path, "no 'Tr:' line, and not 12 bare numbers (found " + std::to_string(bare.size()) +
+                               ") for a 3x4 calibration");
+  }
+  return from_rows(tr ? *tr : bare);
+}
+
+}  // namespace canyon
