@@ -2,6 +2,7 @@
 # No backend code lives here; backends implement core/backend/backend.hpp.
 add_library(canyon_core
   types/point_cloud.cpp
+  version.cpp
   math/se3.cpp
 )
 add_library(canyon::core ALIAS canyon_core)

@@ -9,7 +9,7 @@ function(canyon_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE canyon canyon_test_support GTest::gtest GTest::gtest_main)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
-                       PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2;CANYON_BIN_DIR=${PROJECT_BINARY_DIR}")
+                       PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2;CANYON_BIN_DIR=${PROJECT_BINARY_DIR}/bin")
 endfunction()
 
 add_subdirectory(support)

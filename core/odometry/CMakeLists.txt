@@ -1,6 +1,9 @@
 target_sources(canyon_core PRIVATE
+  accuracy.cpp
   deskew.cpp
-  register_scans.cpp
   odometry.cpp
   params.cpp
+  register_scans.cpp
+  run_outputs.cpp
+  run_sequence.cpp
 )

@@ -8,7 +8,9 @@ namespace canyon {
 
 struct SolverParams {
   int max_iterations = 20;
-  bool levenberg_marquardt = true;  // false: plain Gauss-Newton
+  // Gauss-Newton by default: LM's test "accept only if the error drops" misfires when a step brings new
+  // correspondences within range (more inliers, more error), which stalls it from starts 10 degrees off.
+  bool levenberg_marquardt = false;
   double initial_lambda = 1e-4;     // LM damping, relative to nothing: added to the diagonal of H
   int max_inner_iterations = 10;    // LM retries with more damping before giving up on an iteration
   double rotation_epsilon = 5e-4;     // rad: converged when the update's rotation is smaller...

@@ -1,1 +1,2 @@
 canyon_test(test_synthetic_registration test_synthetic_registration.cpp)
+canyon_test(test_real_pair test_real_pair.cpp)

@@ -1,0 +1,44 @@
+#include "tools/canyon/pipeline_options.hpp"
+
+namespace canyon::cli {
+
+void add_pipeline_options(CLI::App& app, PipelineOptions& o) {
+  app.add_option("--method", o.method, "registration method: icp, gicp (default) or vgicp");
+  app.add_option("--backend", o.backend, "auto, cpu or cuda")->capture_default_str();
+  app.add_option("--threads", o.threads, "CPU threads (default: OMP_NUM_THREADS or all cores)");
+  app.add_option("--config", o.config, "JSON parameter file (e.g. a previous summary.json)");
+  app.add_option("--downsample", o.leaf, "voxel-grid leaf in metres (default 0.25; 0 keeps every point)");
+  app.add_option("--voxel-resolution", o.voxel_resolution, "VGICP voxel size in metres (default 1.0)");
+  app.add_option("--neighbor-voxels", o.neighbor_voxels, "VGICP neighbour voxels: 1, 7 or 27 (default 1)");
+  app.add_option("--max-correspondence", o.max_correspondence, "G-ICP/ICP max correspondence distance, m (default 1)");
+  app.add_option("-k,--neighbors", o.k, "neighbours per covariance (default 10)");
+  app.add_option("--min-range", o.min_range, "drop points closer than this, m (default 0.5)");
+  app.add_option("--max-range", o.max_range, "drop points beyond this, m (default 120)");
+  app.add_option("--max-iterations", o.max_iterations, "registration iteration cap (default 20)");
+  app.add_flag("--deskew", o.deskew, "undistort each scan from its per-point times (constant velocity)");
+  app.add_flag("--scan-to-model", o.scan_to_model, "register to a local map of keyframes, not the last scan");
+}
+
+OdometryParams resolve_params(const PipelineOptions& o) {
+  OdometryParams p;
+  if (!o.config.empty()) update_from_file(p, o.config);
+  if (o.method) p.method = *o.method;
+  if (o.leaf) p.downsample.leaf = *o.leaf;
+  if (o.voxel_resolution) p.voxel_resolution = *o.voxel_resolution;
+  if (o.neighbor_voxels) p.neighbor_voxels = *o.neighbor_voxels;
+  if (o.max_correspondence) p.max_correspondence_distance = *o.max_correspondence;
+  if (o.k) p.covariance.k = *o.k;
+  if (o.min_range) p.downsample.min_range = *o.min_range;
+  if (o.max_range) p.downsample.max_range = *o.max_range;
+  if (o.max_iterations) p.solver.max_iterations = *o.max_iterations;
+  if (o.deskew) p.deskew = true;
+  if (o.scan_to_model) p.scan_to_model = true;
+  validate(p);
+  return p;
+}
+
+std::unique_ptr<Backend> make_backend(const PipelineOptions& o) {
+  return canyon::make_backend(parse_backend_kind(o.backend), o.threads);
+}
+
+}  // namespace canyon::cli

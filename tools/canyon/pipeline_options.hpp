@@ -1,0 +1,29 @@
+#pragma once
+// The options every subcommand that registers scans shares: method, backend, threads and the main
+// parameters, applied over the defaults and an optional --config file.
+#include <CLI/CLI.hpp>
+#include <optional>
+#include <string>
+
+#include "core/backend/backend.hpp"
+#include "core/odometry/params.hpp"
+
+namespace canyon::cli {
+
+struct PipelineOptions {
+  std::optional<std::string> method;
+  std::string backend = "auto";
+  int threads = 0;
+  std::string config;
+  std::optional<float> leaf, voxel_resolution, max_correspondence, min_range, max_range;
+  std::optional<int> neighbor_voxels, k, max_iterations;
+  bool deskew = false;
+  bool scan_to_model = false;
+};
+
+void add_pipeline_options(CLI::App& app, PipelineOptions& options);
+// Defaults, then --config, then the flags given.
+OdometryParams resolve_params(const PipelineOptions& options);
+std::unique_ptr<Backend> make_backend(const PipelineOptions& options);
+
+}  // namespace canyon::cli
