@@ -4,18 +4,16 @@
 #include <vector>
 
 #include "core/types/error.hpp"
-#include "cpu/kdtree.hpp"
 
 namespace canyon::cpu {
 
-void estimate_covariances(PointCloud& cloud, const CovarianceParams& params, int threads) {
+void estimate_covariances(PointCloud& cloud, const KdTree& tree, const CovarianceParams& params, int threads) {
   const int k = params.k;
   if (k < 3) throw InputError("covariance estimation needs k >= 3 neighbours, got " + std::to_string(k));
   if (cloud.size() < std::size_t(k)) {
     throw InputError("covariance estimation needs at least k = " + std::to_string(k) + " points, the cloud has " +
                      std::to_string(cloud.size()));
   }
-  const KdTree tree(cloud.points);
   cloud.covariances.resize(cloud.size());
   const int64_t n = int64_t(cloud.size());
 #pragma omp parallel num_threads(threads)

@@ -25,7 +25,7 @@ PointCloud merge_parts(const std::vector<TargetPart>& parts, bool with_covarianc
   merged.points.reserve(total);
   if (with_covariances) merged.covariances.reserve(total);
   for (const auto& part : parts) {
-    const PointCloud& c = as_cpu(*part.cloud).cloud;
+    const PointCloud& c = *as_cpu(*part.cloud).cloud;
     const Rigidf& T = part.T_target_part;
     for (std::size_t i = 0; i < c.size(); ++i) {
       merged.points.push_back(apply(T, c.points[i]));
@@ -33,6 +33,14 @@ PointCloud merge_parts(const std::vector<TargetPart>& parts, bool with_covarianc
     }
   }
   return merged;
+}
+
+bool is_identity(const Rigidf& T) {
+  const float I[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+  for (int i = 0; i < 9; ++i) {
+    if (T.R.m[i] != I[i]) return false;
+  }
+  return T.t.x == 0 && T.t.y == 0 && T.t.z == 0;
 }
 
 }  // namespace
@@ -46,16 +54,17 @@ std::unique_ptr<BackendCloud> CpuBackend::upload(const PointCloud& cloud) {
   return std::make_unique<CpuCloud>(std::move(c));
 }
 
-PointCloud CpuBackend::download(const BackendCloud& cloud) { return as_cpu(cloud).cloud; }
+PointCloud CpuBackend::download(const BackendCloud& cloud) { return *as_cpu(cloud).cloud; }
 
 std::unique_ptr<BackendCloud> CpuBackend::downsample(const BackendCloud& cloud, const DownsampleParams& params) {
-  return std::make_unique<CpuCloud>(cpu::downsample(as_cpu(cloud).cloud, params, threads_));
+  return std::make_unique<CpuCloud>(cpu::downsample(*as_cpu(cloud).cloud, params, threads_));
 }
 
 void CpuBackend::estimate_covariances(BackendCloud& cloud, const CovarianceParams& params) {
   auto* c = dynamic_cast<CpuCloud*>(&cloud);
   if (!c) throw BackendError("cpu backend: the cloud was made by another backend");
-  cpu::estimate_covariances(c->cloud, params, threads_);
+  if (!c->tree) c->tree = std::make_shared<const KdTree>(c->cloud->points);
+  cpu::estimate_covariances(*c->cloud, *c->tree, params, threads_);
 }
 
 std::unique_ptr<BackendTarget> CpuBackend::build_target(const std::vector<TargetPart>& parts,
@@ -67,16 +76,24 @@ std::unique_ptr<BackendTarget> CpuBackend::build_target(const std::vector<Target
     return std::make_unique<CpuVoxelMapTarget>(
         build_voxel_map(merge_parts(parts, true), params.voxel_resolution, threads_));
   }
-  return std::make_unique<CpuKdTreeTarget>(merge_parts(parts, covariances));
+  // One cloud taken as it is (scan-to-scan odometry): share its points and the k-d tree of its covariances.
+  if (parts.size() == 1 && is_identity(parts[0].T_target_part)) {
+    const CpuCloud& c = as_cpu(*parts[0].cloud);
+    auto tree = c.tree ? c.tree : std::make_shared<const KdTree>(c.cloud->points);
+    return std::make_unique<CpuKdTreeTarget>(c.cloud, std::move(tree));
+  }
+  auto merged = std::make_shared<const PointCloud>(merge_parts(parts, covariances));
+  auto tree = std::make_shared<const KdTree>(merged->points);
+  return std::make_unique<CpuKdTreeTarget>(std::move(merged), std::move(tree));
 }
 
 LinearSystem6 CpuBackend::linearize(const BackendTarget& target, const BackendCloud& source,
                                     const Rigidf& T_target_source, const CorrespondenceParams& params) {
-  const PointCloud& src = as_cpu(source).cloud;
+  const PointCloud& src = *as_cpu(source).cloud;
   const bool needs_cov = params.factor == FactorKind::kGicp;
   if (needs_cov && !src.has_covariances()) throw BackendError("cpu backend: G-ICP needs source covariances");
   if (const auto* kd = dynamic_cast<const CpuKdTreeTarget*>(&target)) {
-    if (needs_cov && !kd->cloud.has_covariances()) throw BackendError("cpu backend: G-ICP needs target covariances");
+    if (needs_cov && !kd->cloud->has_covariances()) throw BackendError("cpu backend: G-ICP needs target covariances");
     return cpu::linearize(*kd, src, T_target_source, params, threads_);
   }
   if (const auto* vm = dynamic_cast<const CpuVoxelMapTarget*>(&target)) {

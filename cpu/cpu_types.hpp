@@ -11,18 +11,20 @@ namespace canyon::cpu {
 
 class CpuCloud final : public BackendCloud {
  public:
-  explicit CpuCloud(PointCloud c) : cloud(std::move(c)) {}
-  std::size_t size() const override { return cloud.size(); }
-  bool has_covariances() const override { return cloud.has_covariances(); }
-  PointCloud cloud;  // positions and covariances only
+  explicit CpuCloud(PointCloud c) : cloud(std::make_shared<PointCloud>(std::move(c))) {}
+  std::size_t size() const override { return cloud->size(); }
+  bool has_covariances() const override { return cloud->has_covariances(); }
+  std::shared_ptr<PointCloud> cloud;   // positions and covariances only
+  std::shared_ptr<const KdTree> tree;  // over cloud->points, built for the covariances and reused by targets
 };
 
 class CpuKdTreeTarget final : public BackendTarget {
  public:
-  explicit CpuKdTreeTarget(PointCloud c) : cloud(std::move(c)), tree(cloud.points) {}
-  std::size_t size() const override { return cloud.size(); }
-  PointCloud cloud;
-  KdTree tree;
+  CpuKdTreeTarget(std::shared_ptr<const PointCloud> c, std::shared_ptr<const KdTree> t)
+      : cloud(std::move(c)), tree(std::move(t)) {}
+  std::size_t size() const override { return cloud->size(); }
+  std::shared_ptr<const PointCloud> cloud;
+  std::shared_ptr<const KdTree> tree;
 };
 
 class CpuVoxelMapTarget final : public BackendTarget {

@@ -1,5 +1,7 @@
 #include "cpu/kdtree.hpp"
 
+#include <cstring>
+#include <limits>
 #include <nanoflann.hpp>
 
 #include "core/math/distance.hpp"
@@ -59,14 +61,24 @@ class OrderedKnn {
     idx_[i] = index;
     return true;
   }
-  float worstDist() const {
-    return full() ? std::nextafter(dist_[k_ - 1], std::numeric_limits<float>::infinity())
-                  : std::numeric_limits<float>::infinity();
-  }
+  float worstDist() const { return full() ? next_float_up(dist_[k_ - 1]) : limit_; }
+  // Only candidates within this squared distance are wanted (nearest-neighbour correspondences).
+  void set_limit(float max_squared_distance) { limit_ = next_float_up(max_squared_distance); }
 
  private:
+  // The next representable float above a non-negative d: nanoflann keeps only candidates strictly below
+  // worstDist(), and a candidate exactly at the current worst may still win on index.
+  static float next_float_up(float d) {
+    uint32_t bits;
+    std::memcpy(&bits, &d, sizeof(bits));
+    ++bits;
+    std::memcpy(&d, &bits, sizeof(bits));
+    return d;
+  }
+
   int k_;
   int count_ = 0;
+  float limit_ = std::numeric_limits<float>::infinity();
   uint32_t* idx_;
   float* dist_;
 };
@@ -96,8 +108,12 @@ int KdTree::knn(Vec3f query, int k, uint32_t* indices, float* squared_distances)
 
 bool KdTree::nearest(Vec3f query, float max_squared_distance, uint32_t& index, float& squared_distance) const {
   if (points_.empty()) return false;
-  if (knn(query, 1, &index, &squared_distance) != 1) return false;
-  return squared_distance <= max_squared_distance;
+  // Seeding the search with the distance limit prunes every branch beyond it.
+  OrderedKnn result(1, &index, &squared_distance);
+  result.set_limit(max_squared_distance);
+  const float q[3] = {query.x, query.y, query.z};
+  index_->tree.findNeighbors(result, q, nanoflann::SearchParams(32, 0.0f, false));
+  return result.size() == 1 && squared_distance <= max_squared_distance;
 }
 
 }  // namespace canyon::cpu

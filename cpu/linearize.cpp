@@ -14,12 +14,12 @@ LinearSystem6 linearize(const CpuKdTreeTarget& target, const PointCloud& source,
     const Vec3f p = source.points[i];
     uint32_t j;
     float d2;
-    if (!target.tree.nearest(apply(T, p), max_sq, j, d2)) return;
+    if (!target.tree->nearest(apply(T, p), max_sq, j, d2)) return;
     if (gicp) {
-      accumulate_gicp_factor(T, p, source.covariances[i], target.cloud.points[j], target.cloud.covariances[j],
+      accumulate_gicp_factor(T, p, source.covariances[i], target.cloud->points[j], target.cloud->covariances[j],
                              params.kernel, acc);
     } else {
-      accumulate_point_to_point_factor(T, p, target.cloud.points[j], params.kernel, acc);
+      accumulate_point_to_point_factor(T, p, target.cloud->points[j], params.kernel, acc);
     }
   });
 }

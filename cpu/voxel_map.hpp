@@ -10,13 +10,26 @@
 
 namespace canyon::cpu {
 
+// std::hash of an integer is the identity, and robin_map takes its low bits: for packed voxel keys those are
+// the z coordinate alone. A 64-bit finaliser (MurmurHash3's fmix64) spreads every coordinate over the table.
+struct VoxelKeyHash {
+  std::size_t operator()(uint64_t k) const {
+    k ^= k >> 33;
+    k *= 0xff51afd7ed558ccdULL;
+    k ^= k >> 33;
+    k *= 0xc4ceb9fe1a85ec53ULL;
+    k ^= k >> 33;
+    return std::size_t(k);
+  }
+};
+
 struct GaussianVoxelMap {
   float resolution = 1.0f;
   std::vector<uint64_t> keys;
   std::vector<Vec3f> means;
   std::vector<Sym3f> covariances;
   std::vector<uint32_t> counts;
-  tsl::robin_map<uint64_t, uint32_t> index;
+  tsl::robin_map<uint64_t, uint32_t, VoxelKeyHash> index;
 
   std::size_t size() const { return keys.size(); }
   // The voxel of `key`, or -1.

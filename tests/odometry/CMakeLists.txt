@@ -1,0 +1,2 @@
+canyon_test(test_kitti_consistency test_kitti_consistency.cpp)
+canyon_test(test_determinism test_determinism.cpp)

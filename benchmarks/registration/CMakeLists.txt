@@ -1,0 +1,2 @@
+add_executable(bench_real_pair bench_real_pair.cpp frame_step.cpp)
+target_link_libraries(bench_real_pair PRIVATE canyon)
