@@ -1,0 +1,70 @@
+// The canyon binary's eval subcommand end to end. The CLI is assembled from every subcommand, so
+// these tests skip until the binary exists.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <sys/wait.h>
+
+#include "tests/support/test_data.hpp"
+
+namespace canyon {
+namespace {
+
+#define CANYON_REQUIRE_BINARY()                                                                             \
+  do {                                                                                                      \
+    if (!std::filesystem::exists(test::bin_dir() / "canyon"))                                               \
+      GTEST_SKIP() << "no canyon binary in " << test::bin_dir() << " (the CLI is not assembled yet)";       \
+  } while (0)
+
+struct CommandRun {
+  int exit_code = -1;
+  std::string output;
+};
+
+// Runs the canyon binary with `args`, capturing stdout (and stderr, when asked).
+CommandRun run_canyon(const std::string& args, bool with_stderr = false) {
+  const std::string command = (test::bin_dir() / "canyon").string() + " " + args + (with_stderr ? " 2>&1" : " 2>/dev/null");
+  CommandRun r;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return r;
+  std::array<char, 4096> buffer;
+  std::size_t n = 0;
+  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) r.output.append(buffer.data(), n);
+  const int status = pclose(pipe);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+std::string evo_file(const std::string& name) { return (test::data_dir() / "evo_trajectories" / name).string(); }
+
+TEST(EvalCli, JsonApeOfKitti00MatchesEvo) {
+  CANYON_REQUIRE_DATA("evo_trajectories");
+  CANYON_REQUIRE_BINARY();
+  const CommandRun r = run_canyon("eval ape --ref " + evo_file("KITTI_00_gt.txt") + " --est " + evo_file("KITTI_00_ORB.txt") +
+                           " --align se3 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const nlohmann::json j = nlohmann::json::parse(r.output);
+  EXPECT_EQ(j.at("pairs").get<std::size_t>(), 4541u);
+  EXPECT_NEAR(j.at("statistics").at("rmse").get<double>(), 1.3034497145650565, 1.3034497145650565 * 1e-6);
+}
+
+TEST(EvalCli, FailuresNameTheFileAndExitNonZero) {
+  CANYON_REQUIRE_DATA("evo_trajectories");
+  CANYON_REQUIRE_BINARY();
+  const std::string missing = evo_file("no_such_trajectory.txt");
+  const CommandRun absent = run_canyon("eval rpe --ref " + evo_file("KITTI_00_gt.txt") + " --est " + missing, true);
+  EXPECT_NE(absent.exit_code, 0);
+  EXPECT_NE(absent.output.find(missing), std::string::npos) << absent.output;
+
+  // A TUM file read as KITTI: the message names the file and the line.
+  const std::string tum = evo_file("fr2_desk_ORB.txt");
+  const CommandRun wrong_format = run_canyon("eval ape --ref " + tum + " --est " + tum, true);
+  EXPECT_NE(wrong_format.exit_code, 0);
+  EXPECT_NE(wrong_format.output.find(tum), std::string::npos) << wrong_format.output;
+}
+
+}  // namespace
+}  // namespace canyon
