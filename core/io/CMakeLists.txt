@@ -16,6 +16,7 @@ target_sources(canyon_core PRIVATE
   ply_reader.cpp
   ply_writer.cpp
   kitti_bin.cpp
+  scratch.cpp
   scan_io.cpp
   trajectory_io.cpp
   sequence.cpp

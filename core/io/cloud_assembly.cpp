@@ -45,8 +45,7 @@ PointCloud assemble_cloud(const std::vector<FieldSpec>& fields, const std::vecto
     const ColumnView& c = columns[k];
     const ScalarType type = fields[k].type;
     switch (roles[k]) {
-      case FieldRole::kIgnored:
-        break;
+      case FieldRole::kIgnored: break;
       case FieldRole::kX:
         visit_column(c.base, c.stride, n, type, swap, [&](std::size_t i, auto v) { cloud.points[i].x = float(v); });
         break;
@@ -60,15 +59,9 @@ PointCloud assemble_cloud(const std::vector<FieldSpec>& fields, const std::vecto
         cloud.intensity.resize(n);
         visit_column(c.base, c.stride, n, type, swap, [&](std::size_t i, auto v) { cloud.intensity[i] = float(v); });
         break;
-      case FieldRole::kRing:
-        cloud.ring = decode_integer_column<uint16_t>(c, n, type, swap);
-        break;
-      case FieldRole::kLabel:
-        cloud.label = decode_integer_column<uint8_t>(c, n, type, swap);
-        break;
-      case FieldRole::kMoving:
-        cloud.moving = decode_integer_column<uint8_t>(c, n, type, swap);
-        break;
+      case FieldRole::kRing: cloud.ring = decode_integer_column<uint16_t>(c, n, type, swap); break;
+      case FieldRole::kLabel: cloud.label = decode_integer_column<uint8_t>(c, n, type, swap); break;
+      case FieldRole::kMoving: cloud.moving = decode_integer_column<uint8_t>(c, n, type, swap); break;
       case FieldRole::kTime: {
         PointTimes times = decode_point_times(c.base, c.stride, n, type, swap);
         cloud.time = std::move(times.seconds);

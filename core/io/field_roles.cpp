@@ -19,7 +19,7 @@ const std::vector<RoleNames>& role_names() {
       {FieldRole::kX, {"x"}},
       {FieldRole::kY, {"y"}},
       {FieldRole::kZ, {"z"}},
-      {FieldRole::kIntensity, {"intensity", "scalar_intensity", "i"}},
+      {FieldRole::kIntensity, {"intensity", "scalar_intensity", "i"}},  // scalar_intensity: CloudCompare's PLY
       {FieldRole::kRing, {"ring"}},
       {FieldRole::kTime, {"time", "t", "offset_time", "timestamp", "time_stamp"}},
       {FieldRole::kLabel, {"label"}},

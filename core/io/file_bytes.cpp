@@ -21,7 +21,7 @@ void throw_file_error(const std::filesystem::path& path, const std::string& prob
   throw InputError("file " + path.string() + ": " + problem);
 }
 
-std::string read_file_bytes(const std::filesystem::path& path) {
+void read_file_bytes(const std::filesystem::path& path, std::string& bytes) {
   std::error_code ec;
   const auto status = std::filesystem::status(path, ec);
   if (!std::filesystem::exists(status)) throw_file_error(path, "no such file");
@@ -30,7 +30,7 @@ std::string read_file_bytes(const std::filesystem::path& path) {
   if (!file) throw_file_error(path, std::string("cannot open: ") + std::strerror(errno));
   // One spare byte lets the read that finds the end of the file happen without growing the buffer.
   const auto size = std::filesystem::file_size(path, ec);
-  std::string bytes(ec ? 1 << 16 : size + 1, '\0');
+  bytes.resize(ec ? 1 << 16 : size + 1);
   std::size_t used = 0;
   for (;;) {
     if (used == bytes.size()) bytes.resize(2 * bytes.size());
@@ -40,6 +40,11 @@ std::string read_file_bytes(const std::filesystem::path& path) {
   }
   bytes.resize(used);
   if (std::ferror(file.get())) throw_file_error(path, std::string("cannot read: ") + std::strerror(errno));
+}
+
+std::string read_file_bytes(const std::filesystem::path& path) {
+  std::string bytes;
+  read_file_bytes(path, bytes);
   return bytes;
 }
 

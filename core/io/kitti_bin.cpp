@@ -3,6 +3,7 @@
 #include "core/io/detail/cloud_assembly.hpp"
 #include "core/io/detail/file_bytes.hpp"
 #include "core/io/detail/scan_formats.hpp"
+#include "core/io/detail/scratch.hpp"
 
 namespace canyon {
 namespace {
@@ -21,8 +22,8 @@ PointCloud read_kitti_bin(const std::filesystem::path& file, std::string_view by
   }
   const ScalarType f4{ScalarKind::kFloat, 4};
   const std::vector<FieldSpec> fields = {{"x", f4, 1}, {"y", f4, 1}, {"z", f4, 1}, {"intensity", f4, 1}};
-  return assemble_interleaved(fields, reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size() / kPointBytes,
-                              false, file, report);
+  return assemble_interleaved(fields, reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size() / kPointBytes, false,
+                              file, report);
 }
 
 }  // namespace io_detail
@@ -30,7 +31,9 @@ PointCloud read_kitti_bin(const std::filesystem::path& file, std::string_view by
 void write_kitti_bin(const std::filesystem::path& path, const PointCloud& cloud) {
   using namespace io_detail;
   check_consistent(cloud, "cloud written to " + path.string());
-  std::string out(cloud.size() * kPointBytes, '\0');
+  ScratchLease output(ScratchSlot::kOutputBytes);
+  std::string& out = output.bytes();
+  out.resize(cloud.size() * kPointBytes);
   auto* dst = reinterpret_cast<uint8_t*>(out.data());
   for (std::size_t i = 0; i < cloud.size(); ++i, dst += kPointBytes) {
     const Vec3f& p = cloud.points[i];

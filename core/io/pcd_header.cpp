@@ -13,8 +13,8 @@ namespace {
 using Words = std::vector<std::string_view>;
 
 bool is_pcd_keyword(std::string_view w) {
-  for (const char* k : {"VERSION", "FIELDS", "COLUMNS", "SIZE", "TYPE", "COUNT", "WIDTH", "HEIGHT", "VIEWPOINT",
-                        "POINTS", "DATA"}) {
+  for (const char* k :
+       {"VERSION", "FIELDS", "COLUMNS", "SIZE", "TYPE", "COUNT", "WIDTH", "HEIGHT", "VIEWPOINT", "POINTS", "DATA"}) {
     if (w == k) return true;
   }
   return false;
@@ -39,19 +39,20 @@ class HeaderParser {
     while (lines_.next(line)) {
       split_words(line, words);
       if (words.empty() || words[0][0] == '#') continue;
-      if (first && !is_pcd_keyword(words[0])) fail("not a PCD file: the header starts with '" + std::string(words[0]) + "'");
+      if (first && !is_pcd_keyword(words[0])) {
+        fail("not a PCD file: the header starts with '" + std::string(words[0]) + "'");
+      }
       first = false;
       const std::string_view key = words[0];
       const Words values(words.begin() + 1, words.end());
-      if (key == "FIELDS" || key == "COLUMNS") set_once(raw_.fields, values, key);
-      else if (key == "SIZE") set_once(raw_.sizes, values, key);
-      else if (key == "TYPE") set_once(raw_.types, values, key);
-      else if (key == "COUNT") set_once(raw_.counts, values, key);
-      else if (key == "WIDTH") set_once(raw_.width, count_value(values, key), key);
-      else if (key == "HEIGHT") set_once(raw_.height, count_value(values, key), key);
-      else if (key == "POINTS") set_once(raw_.points, count_value(values, key), key);
-      else if (key == "DATA") {
-        if (values.size() != 1) fail("line " + line_no() + ": DATA takes one encoding (ascii, binary, binary_compressed)");
+      if (std::optional<Words>* list = list_slot(key)) {
+        set_once(*list, values, key);
+      } else if (std::optional<uint64_t>* count = count_slot(key)) {
+        set_once(*count, count_value(values, key), key);
+      } else if (key == "DATA") {
+        if (values.size() != 1) {
+          fail("line " + line_no() + ": DATA takes one encoding (ascii, binary, binary_compressed)");
+        }
         raw_.data = values[0];
         header.data_offset = lines_.offset();
         header.data_line_number = lines_.line_number() + 1;
@@ -66,6 +67,21 @@ class HeaderParser {
 
  private:
   std::string line_no() const { return std::to_string(lines_.line_number()); }
+
+  std::optional<Words>* list_slot(std::string_view key) {
+    if (key == "FIELDS" || key == "COLUMNS") return &raw_.fields;
+    if (key == "SIZE") return &raw_.sizes;
+    if (key == "TYPE") return &raw_.types;
+    if (key == "COUNT") return &raw_.counts;
+    return nullptr;
+  }
+
+  std::optional<uint64_t>* count_slot(std::string_view key) {
+    if (key == "WIDTH") return &raw_.width;
+    if (key == "HEIGHT") return &raw_.height;
+    if (key == "POINTS") return &raw_.points;
+    return nullptr;
+  }
 
   template <typename T>
   void set_once(std::optional<T>& slot, T value, std::string_view key) {
@@ -86,16 +102,22 @@ class HeaderParser {
   RawHeader raw_;
 };
 
+std::optional<ScalarKind> kind_of_letter(std::string_view letter) {
+  if (letter == "F") return ScalarKind::kFloat;
+  if (letter == "U") return ScalarKind::kUnsigned;
+  if (letter == "I") return ScalarKind::kSigned;
+  return std::nullopt;
+}
+
 ScalarType parse_type(std::string_view letter, std::string_view size, const std::string& field,
                       const HeaderParser& parser) {
   uint64_t bytes = 0;
-  if (!parse_number(size, bytes)) parser.fail("field '" + field + "': SIZE '" + std::string(size) + "' is not a number");
-  ScalarType type;
-  type.size = static_cast<std::size_t>(bytes);
-  if (letter == "F") type.kind = ScalarKind::kFloat;
-  else if (letter == "U") type.kind = ScalarKind::kUnsigned;
-  else if (letter == "I") type.kind = ScalarKind::kSigned;
-  else parser.fail("field '" + field + "': unknown TYPE '" + std::string(letter) + "' (expected F, U or I)");
+  if (!parse_number(size, bytes)) {
+    parser.fail("field '" + field + "': SIZE '" + std::string(size) + "' is not a number");
+  }
+  const auto kind = kind_of_letter(letter);
+  if (!kind) parser.fail("field '" + field + "': unknown TYPE '" + std::string(letter) + "' (expected F, U or I)");
+  const ScalarType type{*kind, static_cast<std::size_t>(bytes)};
   if (bytes > 8 || !is_valid(type)) {
     parser.fail("field '" + field + "': TYPE " + std::string(letter) + " with SIZE " + std::string(size) +
                 " is not supported (F takes 4 or 8, U and I take 1, 2, 4 or 8)");
@@ -192,8 +214,8 @@ std::string format_pcd_header(const std::vector<FieldSpec>& fields, std::size_t 
   }
   const std::string n = std::to_string(points);
   return "# .PCD v0.7 - Point Cloud Data file format\nVERSION 0.7\nFIELDS" + names + "\nSIZE" + sizes + "\nTYPE" +
-         types + "\nCOUNT" + counts + "\nWIDTH " + n + "\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS " + n +
-         "\nDATA " + encoding_name(encoding) + "\n";
+         types + "\nCOUNT" + counts + "\nWIDTH " + n + "\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS " + n + "\nDATA " +
+         encoding_name(encoding) + "\n";
 }
 
 }  // namespace canyon::io_detail

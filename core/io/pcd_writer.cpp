@@ -6,6 +6,7 @@
 #include "core/io/detail/file_bytes.hpp"
 #include "core/io/detail/output_fields.hpp"
 #include "core/io/detail/pcd_header.hpp"
+#include "core/io/detail/scratch.hpp"
 #include "core/io/scan_io.hpp"
 
 namespace canyon {
@@ -40,18 +41,16 @@ void append_compressed(std::string& out, const std::string& fields, const std::f
 void write_pcd(const std::filesystem::path& path, const PointCloud& cloud, PcdEncoding encoding) {
   check_consistent(cloud, "cloud written to " + path.string());
   const std::vector<OutputField> fields = output_fields(cloud);
-  std::string out = format_pcd_header(specs_of(fields), cloud.size(), encoding);
+  ScratchLease output(ScratchSlot::kOutputBytes);
+  std::string& out = output.bytes();
+  out.append(format_pcd_header(specs_of(fields), cloud.size(), encoding));  // append keeps the capacity
   switch (encoding) {
-    case PcdEncoding::kAscii:
-      append_text_lines(out, cloud, fields);
-      break;
-    case PcdEncoding::kBinary:
-      append_interleaved(out, cloud, fields, false);
-      break;
+    case PcdEncoding::kAscii: append_text_lines(out, cloud, fields); break;
+    case PcdEncoding::kBinary: append_interleaved(out, cloud, fields, false); break;
     case PcdEncoding::kBinaryCompressed: {
-      std::string field_major;
-      append_field_major(field_major, cloud, fields);
-      append_compressed(out, field_major, path);
+      ScratchLease field_major(ScratchSlot::kFieldBytes);
+      append_field_major(field_major.bytes(), cloud, fields);
+      append_compressed(out, field_major.bytes(), path);
       break;
     }
   }

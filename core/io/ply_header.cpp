@@ -16,16 +16,25 @@ struct TypeName {
 };
 
 constexpr TypeName kTypeNames[] = {
-    {"char", "int8", {ScalarKind::kSigned, 1}},     {"uchar", "uint8", {ScalarKind::kUnsigned, 1}},
-    {"short", "int16", {ScalarKind::kSigned, 2}},   {"ushort", "uint16", {ScalarKind::kUnsigned, 2}},
-    {"int", "int32", {ScalarKind::kSigned, 4}},     {"uint", "uint32", {ScalarKind::kUnsigned, 4}},
-    {"float", "float32", {ScalarKind::kFloat, 4}},  {"double", "float64", {ScalarKind::kFloat, 8}},
+    {"char", "int8", {ScalarKind::kSigned, 1}},    {"uchar", "uint8", {ScalarKind::kUnsigned, 1}},
+    {"short", "int16", {ScalarKind::kSigned, 2}},  {"ushort", "uint16", {ScalarKind::kUnsigned, 2}},
+    {"int", "int32", {ScalarKind::kSigned, 4}},    {"uint", "uint32", {ScalarKind::kUnsigned, 4}},
+    {"float", "float32", {ScalarKind::kFloat, 4}}, {"double", "float64", {ScalarKind::kFloat, 8}},
 };
 
 std::optional<ScalarType> parse_type(std::string_view name) {
   for (const auto& t : kTypeNames) {
     if (name == t.classic || name == t.sized) return t.type;
   }
+  return std::nullopt;
+}
+
+constexpr const char* kKnownFormats = " (expected ascii, binary_little_endian or binary_big_endian)";
+
+std::optional<PlyEncoding> encoding_of(std::string_view name) {
+  if (name == "ascii") return PlyEncoding::kAscii;
+  if (name == "binary_little_endian") return PlyEncoding::kBinaryLittleEndian;
+  if (name == "binary_big_endian") return PlyEncoding::kBinaryBigEndian;
   return std::nullopt;
 }
 
@@ -70,10 +79,9 @@ PlyHeader parse_ply_header(std::string_view bytes, const std::filesystem::path& 
     }
     if (w[0] == "format") {
       if (w.size() != 3 || w[2] != "1.0") fail_at(file, at, "expected 'format <encoding> 1.0'");
-      if (w[1] == "ascii") header.encoding = PlyEncoding::kAscii;
-      else if (w[1] == "binary_little_endian") header.encoding = PlyEncoding::kBinaryLittleEndian;
-      else if (w[1] == "binary_big_endian") header.encoding = PlyEncoding::kBinaryBigEndian;
-      else fail_at(file, at, "unknown format '" + std::string(w[1]) + "' (expected ascii, binary_little_endian or binary_big_endian)");
+      const auto encoding = encoding_of(w[1]);
+      if (!encoding) fail_at(file, at, "unknown format '" + std::string(w[1]) + "'" + kKnownFormats);
+      header.encoding = *encoding;
       have_format = true;
     } else if (w[0] == "element") {
       uint64_t count = 0;
@@ -83,7 +91,9 @@ PlyHeader parse_ply_header(std::string_view bytes, const std::filesystem::path& 
       if (header.elements.empty()) fail_at(file, at, "property before any element");
       PlyProperty p;
       const bool is_list = w.size() >= 2 && w[1] == "list";
-      if (w.size() != (is_list ? 5u : 3u)) fail_at(file, at, "expected 'property <type> <name>' or 'property list <count type> <type> <name>'");
+      if (w.size() != (is_list ? 5u : 3u)) {
+        fail_at(file, at, "expected 'property <type> <name>' or 'property list <count type> <type> <name>'");
+      }
       for (std::size_t k = 1; k + 1 < w.size(); ++k) {
         if (w[k] != "list" && !parse_type(w[k])) fail_at(file, at, "unknown property type '" + std::string(w[k]) + "'");
       }
@@ -101,8 +111,8 @@ PlyHeader parse_ply_header(std::string_view bytes, const std::filesystem::path& 
 
 std::string format_ply_header(const std::vector<PlyProperty>& vertex_properties, std::size_t count,
                               PlyEncoding encoding) {
-  std::string out = std::string("ply\nformat ") + encoding_name(encoding) + " 1.0\nelement vertex " +
-                    std::to_string(count) + "\n";
+  std::string out =
+      std::string("ply\nformat ") + encoding_name(encoding) + " 1.0\nelement vertex " + std::to_string(count) + "\n";
   for (const auto& p : vertex_properties) out += std::string("property ") + ply_type_name(p.type) + " " + p.name + "\n";
   return out + "end_header\n";
 }

@@ -20,7 +20,9 @@ std::size_t find_vertex(const PlyHeader& h, const std::filesystem::path& file) {
 std::vector<FieldSpec> vertex_fields(const PlyElement& vertex, const std::filesystem::path& file) {
   std::vector<FieldSpec> fields;
   for (const auto& p : vertex.properties) {
-    if (p.is_list) throw_file_error(file, "vertex property '" + p.name + "' is a list; vertex properties must be scalars");
+    if (p.is_list) {
+      throw_file_error(file, "vertex property '" + p.name + "' is a list; vertex properties must be scalars");
+    }
     fields.push_back({p.name, p.type, 1});
   }
   return fields;
@@ -32,7 +34,8 @@ std::size_t record_bytes(const std::vector<FieldSpec>& fields) {
   return bytes;
 }
 
-std::size_t checked_product(std::size_t count, std::size_t bytes, const PlyElement& e, const std::filesystem::path& file) {
+std::size_t checked_product(std::size_t count, std::size_t bytes, const PlyElement& e,
+                            const std::filesystem::path& file) {
   if (bytes > 0 && count > std::numeric_limits<std::size_t>::max() / bytes) {
     throw_file_error(file, "element '" + e.name + "' count " + std::to_string(count) + " is too large");
   }
@@ -68,8 +71,9 @@ PointCloud read_binary(const PlyHeader& h, std::size_t v, const std::vector<Fiel
     std::size_t size = 0;
     for (const auto& p : before.properties) {
       if (p.is_list) {
-        throw_file_error(file, "element '" + before.name + "' comes before the vertices and has list properties, "
-                               "so the vertices cannot be located");
+        throw_file_error(file, "element '" + before.name +
+                                   "' comes before the vertices and has list properties, so the vertices cannot be "
+                                   "located");
       }
       size += p.type.size;
     }
@@ -87,11 +91,12 @@ PointCloud read_binary(const PlyHeader& h, std::size_t v, const std::vector<Fiel
   if (v + 1 == h.elements.size() && found > required) {
     throw_file_error(file, "expected " + std::to_string(required) + " bytes of point data (" +
                                std::to_string(vertex.count) + " vertices of " + std::to_string(record_bytes(fields)) +
-                               " bytes), found " + std::to_string(found) + ": the property types do not match the data");
+                               " bytes), found " + std::to_string(found) +
+                               ": the property types do not match the data");
   }
   const bool big_endian = h.encoding == PlyEncoding::kBinaryBigEndian;
-  return assemble_interleaved(fields, reinterpret_cast<const uint8_t*>(bytes.data()) + offset, vertex.count,
-                              big_endian, file, report);
+  return assemble_interleaved(fields, reinterpret_cast<const uint8_t*>(bytes.data()) + offset, vertex.count, big_endian,
+                              file, report);
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 #include "core/io/detail/file_bytes.hpp"
 #include "core/io/detail/output_fields.hpp"
 #include "core/io/detail/ply_header.hpp"
+#include "core/io/detail/scratch.hpp"
 #include "core/io/scan_io.hpp"
 
 namespace canyon {
@@ -11,7 +12,9 @@ void write_ply(const std::filesystem::path& path, const PointCloud& cloud, PlyEn
   const std::vector<OutputField> fields = output_fields(cloud);
   std::vector<PlyProperty> properties;
   for (const auto& f : fields) properties.push_back({f.spec.name, f.spec.type, false});
-  std::string out = format_ply_header(properties, cloud.size(), encoding);
+  ScratchLease output(ScratchSlot::kOutputBytes);
+  std::string& out = output.bytes();
+  out.append(format_ply_header(properties, cloud.size(), encoding));  // append keeps the capacity
   if (encoding == PlyEncoding::kAscii) {
     append_text_lines(out, cloud, fields);
   } else {

@@ -1,5 +1,6 @@
 #include "core/io/detail/point_times.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -10,46 +11,39 @@ namespace {
 constexpr double kAbsoluteSeconds = 1e6;
 constexpr int64_t kAbsoluteNanoseconds = 1'000'000'000'000'000;
 
-PointTimes from_seconds(const std::vector<double>& t) {
-  PointTimes out;
-  double earliest = std::numeric_limits<double>::infinity();
-  for (double v : t) {
-    if (!std::isfinite(v)) continue;
-    if (std::abs(v) > kAbsoluteSeconds) out.absolute = true;
-    if (v < earliest) earliest = v;
-  }
-  if (out.absolute) out.origin = earliest;
-  out.seconds.resize(t.size());
-  for (std::size_t i = 0; i < t.size(); ++i) out.seconds[i] = static_cast<float>(t[i] - out.origin);
-  return out;
-}
-
-// Subtracting in integers keeps nanosecond precision that a double of 1.7e18 ns would lose.
-PointTimes from_nanoseconds(const std::vector<int64_t>& ns) {
-  PointTimes out;
-  int64_t earliest = std::numeric_limits<int64_t>::max();
-  for (int64_t v : ns) {
-    if (v > kAbsoluteNanoseconds || v < -kAbsoluteNanoseconds) out.absolute = true;
-    if (v < earliest) earliest = v;
-  }
-  const int64_t origin = out.absolute ? earliest : 0;
-  out.origin = static_cast<double>(origin / 1'000'000'000) + static_cast<double>(origin % 1'000'000'000) * 1e-9;
-  out.seconds.resize(ns.size());
-  for (std::size_t i = 0; i < ns.size(); ++i) out.seconds[i] = static_cast<float>(static_cast<double>(ns[i] - origin) * 1e-9);
-  return out;
-}
-
 }  // namespace
 
+// Two passes over the column, finding the origin then converting, so no double copy of the times is made.
 PointTimes decode_point_times(const uint8_t* base, std::size_t stride, std::size_t n, ScalarType type, bool swap) {
+  PointTimes out;
+  out.seconds.resize(n);
   if (type.kind == ScalarKind::kFloat) {
-    std::vector<double> seconds(n);
-    visit_column(base, stride, n, type, swap, [&](std::size_t i, auto v) { seconds[i] = static_cast<double>(v); });
-    return from_seconds(seconds);
+    double earliest = std::numeric_limits<double>::infinity();
+    visit_column(base, stride, n, type, swap, [&](std::size_t, auto v) {
+      const double t = static_cast<double>(v);
+      if (!std::isfinite(t)) return;
+      if (std::abs(t) > kAbsoluteSeconds) out.absolute = true;
+      earliest = std::min(earliest, t);
+    });
+    if (out.absolute) out.origin = earliest;
+    visit_column(base, stride, n, type, swap, [&](std::size_t i, auto v) {
+      out.seconds[i] = static_cast<float>(static_cast<double>(v) - out.origin);
+    });
+    return out;
   }
-  std::vector<int64_t> nanoseconds(n);
-  visit_column(base, stride, n, type, swap, [&](std::size_t i, auto v) { nanoseconds[i] = static_cast<int64_t>(v); });
-  return from_nanoseconds(nanoseconds);
+  // Integer nanoseconds, subtracted as integers: a double of 1.7e18 ns would lose the nanoseconds.
+  int64_t earliest = std::numeric_limits<int64_t>::max();
+  visit_column(base, stride, n, type, swap, [&](std::size_t, auto v) {
+    const auto ns = static_cast<int64_t>(v);
+    if (ns > kAbsoluteNanoseconds || ns < -kAbsoluteNanoseconds) out.absolute = true;
+    earliest = std::min(earliest, ns);
+  });
+  const int64_t origin = out.absolute ? earliest : 0;
+  out.origin = static_cast<double>(origin / 1'000'000'000) + static_cast<double>(origin % 1'000'000'000) * 1e-9;
+  visit_column(base, stride, n, type, swap, [&](std::size_t i, auto v) {
+    out.seconds[i] = static_cast<float>(static_cast<double>(static_cast<int64_t>(v) - origin) * 1e-9);
+  });
+  return out;
 }
 
 }  // namespace canyon::io_detail

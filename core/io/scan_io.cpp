@@ -6,6 +6,7 @@
 
 #include "core/io/detail/file_bytes.hpp"
 #include "core/io/detail/scan_formats.hpp"
+#include "core/io/detail/scratch.hpp"
 
 namespace canyon {
 namespace {
@@ -23,28 +24,47 @@ ScanFormat format_of(const std::filesystem::path& path) {
   throw_file_error(path, "unknown scan extension '" + path.extension().string() + "' (expected .pcd, .ply or .bin)");
 }
 
+template <typename T>
+void keep_marked(std::vector<T>& values, const std::vector<uint8_t>& keep) {
+  if (values.empty()) return;
+  std::size_t out = 0;
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    if (keep[i]) values[out++] = values[i];
+  }
+  values.resize(out);
+}
+
 // Registration cannot use points without a position, and (0, 0, 0) is what drivers emit for "no return".
+// Compacted in place: a copy would be fresh memory again (see scratch.hpp).
 void drop_unusable_points(PointCloud& cloud, ScanReadReport& report) {
-  std::vector<std::size_t> kept;
-  kept.reserve(cloud.size());
+  std::vector<uint8_t> keep(cloud.size(), 1);
   for (std::size_t i = 0; i < cloud.size(); ++i) {
     const Vec3f& p = cloud.points[i];
     if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
       ++report.dropped_nonfinite;
+      keep[i] = 0;
     } else if (p.x == 0.0f && p.y == 0.0f && p.z == 0.0f) {
       ++report.dropped_zero;
-    } else {
-      kept.push_back(i);
+      keep[i] = 0;
     }
   }
-  if (kept.size() != cloud.size()) cloud = select(cloud, kept);
+  if (report.dropped_nonfinite + report.dropped_zero == 0) return;
+  keep_marked(cloud.points, keep);
+  keep_marked(cloud.intensity, keep);
+  keep_marked(cloud.ring, keep);
+  keep_marked(cloud.time, keep);
+  keep_marked(cloud.label, keep);
+  keep_marked(cloud.moving, keep);
+  keep_marked(cloud.covariances, keep);
 }
 
 }  // namespace
 
 PointCloud read_scan(const std::filesystem::path& path, ScanReadReport* report) {
   const ScanFormat format = format_of(path);
-  const std::string bytes = io_detail::read_file_bytes(path);
+  io_detail::ScratchLease lease(io_detail::ScratchSlot::kFileBytes);
+  const std::string& bytes = lease.bytes();
+  io_detail::read_file_bytes(path, lease.bytes());
   if (bytes.empty()) throw_file_error(path, "empty file");
   ScanReadReport local;
   PointCloud cloud;

@@ -111,7 +111,8 @@ bool stamps_from_second_names(const std::vector<fs::path>& scans, std::vector<do
 void order_by_stamp(Sequence& seq) {
   std::vector<std::size_t> order(seq.scans.size());
   std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return seq.stamps[a] < seq.stamps[b]; });
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return seq.stamps[a] < seq.stamps[b]; });
   std::vector<fs::path> scans;
   std::vector<double> stamps;
   for (std::size_t i : order) {
@@ -186,7 +187,9 @@ bool natural_less(const std::string& a, const std::string& b) {
 
 Sequence open_sequence(const std::filesystem::path& dir, double period) {
   if (!fs::is_directory(dir)) fail_sequence(dir, "no such directory");
-  if (!(period > 0.0) || !std::isfinite(period)) fail_sequence(dir, "the period must be positive, got " + std::to_string(period));
+  if (!(period > 0.0) || !std::isfinite(period)) {
+    fail_sequence(dir, "the period must be positive, got " + std::to_string(period));
+  }
   Sequence seq;
   seq.root = dir;
   seq.scans = find_scans(dir);

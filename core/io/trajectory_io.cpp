@@ -57,7 +57,8 @@ Trajectory read_kitti(const std::filesystem::path& file, const std::string& text
   Trajectory trajectory;
   for_each_data_line(text, [&](const Words& words, std::size_t line) {
     if (words.size() != 12) {
-      fail_line(file, line, "expected 12 numbers (the row-major top 3x4 of a pose), found " + std::to_string(words.size()));
+      fail_line(file, line,
+                "expected 12 numbers (the row-major top 3x4 of a pose), found " + std::to_string(words.size()));
     }
     trajectory.push_back(static_cast<double>(trajectory.size()), from_rows(parse_values(words, 0, file, line)));
   });
@@ -109,7 +110,8 @@ void write_trajectory(const std::filesystem::path& path, const Trajectory& traje
     } else {
       const Eigen::Quaterniond q(pose.linear());
       append_fixed(out, trajectory.stamps[i]);
-      for (double v : {pose.translation().x(), pose.translation().y(), pose.translation().z(), q.x(), q.y(), q.z(), q.w()}) {
+      for (double v :
+           {pose.translation().x(), pose.translation().y(), pose.translation().z(), q.x(), q.y(), q.z(), q.w()}) {
         out += ' ';
         append_number(out, v);
       }

@@ -39,10 +39,10 @@ void expect_same_cloud(const PointCloud& expected, const PointCloud& actual);
 }  // namespace canyon::test
 
 // fn throws InputError whose message contains every listed fragment (the file name is always one of them).
-#define EXPECT_INPUT_ERROR(fn, ...)                                                      \
-  do {                                                                                   \
-    const std::string canyon_message_ = ::canyon::test::input_error_of(fn);              \
-    for (const std::string& canyon_fragment_ : std::initializer_list<std::string>{__VA_ARGS__})                          \
-      EXPECT_NE(canyon_message_.find(canyon_fragment_), std::string::npos)               \
-          << "message: " << canyon_message_ << "\nmissing: " << canyon_fragment_;        \
+#define EXPECT_INPUT_ERROR(fn, ...)                                                             \
+  do {                                                                                          \
+    const std::string canyon_message_ = ::canyon::test::input_error_of(fn);                     \
+    for (const std::string& canyon_fragment_ : std::initializer_list<std::string>{__VA_ARGS__}) \
+      EXPECT_NE(canyon_message_.find(canyon_fragment_), std::string::npos)                      \
+          << "message: " << canyon_message_ << "\nmissing: " << canyon_fragment_;               \
   } while (0)

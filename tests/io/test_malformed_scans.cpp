@@ -36,9 +36,9 @@ std::string pcd_header(const std::string& fields, const std::string& size, const
 }
 
 std::string xyzi_header(std::size_t points, const std::string& data) {
-  return pcd_header("x y z intensity", "4 4 4 4", "F F F F", "1 1 1 1",
-                    "WIDTH " + std::to_string(points) + "\nHEIGHT 1\nPOINTS " + std::to_string(points) + "\nDATA " +
-                        data + "\n");
+  return pcd_header(
+      "x y z intensity", "4 4 4 4", "F F F F", "1 1 1 1",
+      "WIDTH " + std::to_string(points) + "\nHEIGHT 1\nPOINTS " + std::to_string(points) + "\nDATA " + data + "\n");
 }
 
 std::string floats(std::size_t count) {
@@ -75,6 +75,14 @@ TEST_F(MalformedScan, CorruptLzfStream) {
   test::put(data, uint32_t(160));
   data += std::string(32, '\xff');  // a back-reference before the start of the output
   EXPECT_CONTAINS(error_for("corrupt.pcd", xyzi_header(10, "binary_compressed") + data), "corrupt LZF stream");
+
+  // A size word claiming far more than any LZF stream of that length can hold is refused before allocating.
+  std::string bomb;
+  test::put(bomb, uint32_t(32));
+  test::put(bomb, uint32_t(100'000'000 * 16u));
+  bomb += std::string(32, '\0');
+  EXPECT_CONTAINS(error_for("bomb.pcd", xyzi_header(100'000'000, "binary_compressed") + bomb),
+                  "32 compressed bytes cannot hold 1600000000");
 }
 
 TEST_F(MalformedScan, BadPcdHeaders) {
@@ -125,9 +133,10 @@ TEST_F(MalformedScan, FieldSizesThatDoNotMatchTheData) {
   EXPECT_CONTAINS(error_for("too_long.pcd", xyzi_header(10, "binary") + doubles),
                   "expected 160 bytes of point data (10 points of 16 bytes), found 320: the field sizes do not "
                   "match the data");
-  const std::string f8 = pcd_header("x y z intensity", "8 8 8 8", "F F F F", "1 1 1 1",
-                                    "WIDTH 10\nHEIGHT 1\nPOINTS 10\nDATA binary\n");
-  EXPECT_CONTAINS(error_for("too_short.pcd", f8 + floats(40)), "truncated: expected 320 bytes of point data, found 160");
+  const std::string f8 =
+      pcd_header("x y z intensity", "8 8 8 8", "F F F F", "1 1 1 1", "WIDTH 10\nHEIGHT 1\nPOINTS 10\nDATA binary\n");
+  EXPECT_CONTAINS(error_for("too_short.pcd", f8 + floats(40)),
+                  "truncated: expected 320 bytes of point data, found 160");
 
   const std::string raw = doubles;
   std::string stream(raw.size() * 2, '\0');
@@ -146,8 +155,8 @@ TEST_F(MalformedScan, BadAsciiValues) {
   EXPECT_CONTAINS(error_for("word.pcd", xyzi_header(1, "ascii") + "1 2 abc 4\n"), "line 10: 'abc' is not a F4 value");
   EXPECT_CONTAINS(error_for("extra.pcd", xyzi_header(1, "ascii") + "1 2 3 4\n5 6 7 8\n"),
                   "line 11: more data lines than the 1 points");
-  const std::string ring = pcd_header("x y z ring", "4 4 4 1", "F F F U", "1 1 1 1",
-                                      "WIDTH 1\nHEIGHT 1\nPOINTS 1\nDATA ascii\n");
+  const std::string ring =
+      pcd_header("x y z ring", "4 4 4 1", "F F F U", "1 1 1 1", "WIDTH 1\nHEIGHT 1\nPOINTS 1\nDATA ascii\n");
   EXPECT_CONTAINS(error_for("range.pcd", ring + "1 2 3 300\n"), "'300' is not a U1 value (field 'ring')");
   EXPECT_CONTAINS(error_for("sign.pcd", ring + "1 2 3 -1\n"), "'-1' is not a U1 value");
   EXPECT_CONTAINS(error_for("huge.pcd", xyzi_header(1000000, "ascii") + "1 2 3 4\n"), "truncated");
@@ -161,15 +170,18 @@ TEST_F(MalformedScan, BadPlyFiles) {
   EXPECT_CONTAINS(error_for("noend.ply", "ply\nformat ascii 1.0\n" + vertex), "no end_header");
   EXPECT_CONTAINS(error_for("type.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float128 x\nend_header\n"),
                   "line 4: unknown property type 'float128'");
-  EXPECT_CONTAINS(error_for("list.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
-                                        "property float z\nproperty list uchar int n\nend_header\n1 2 3 1 0\n"),
+  EXPECT_CONTAINS(error_for("list.ply",
+                            "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
+                            "property float z\nproperty list uchar int n\nend_header\n1 2 3 1 0\n"),
                   "vertex property 'n' is a list");
   EXPECT_CONTAINS(error_for("novertex.ply", "ply\nformat ascii 1.0\nelement face 0\nend_header\n"),
                   "no 'vertex' element");
-  EXPECT_CONTAINS(error_for("short.ply", "ply\nformat binary_little_endian 1.0\n" + vertex + "end_header\n" + floats(5)),
-                  "truncated: expected 24 bytes of point data, found 20");
-  EXPECT_CONTAINS(error_for("long.ply", "ply\nformat binary_little_endian 1.0\n" + vertex + "end_header\n" + floats(12)),
-                  "the property types do not match the data");
+  EXPECT_CONTAINS(
+      error_for("short.ply", "ply\nformat binary_little_endian 1.0\n" + vertex + "end_header\n" + floats(5)),
+      "truncated: expected 24 bytes of point data, found 20");
+  EXPECT_CONTAINS(
+      error_for("long.ply", "ply\nformat binary_little_endian 1.0\n" + vertex + "end_header\n" + floats(12)),
+      "the property types do not match the data");
   EXPECT_CONTAINS(error_for("ascii.ply", "ply\nformat ascii 1.0\n" + vertex + "end_header\n1 2 3\n"),
                   "truncated: expected 2 points, found 1");
   EXPECT_CONTAINS(error_for("keyword.ply", "ply\nformat ascii 1.0\nvertices 3\nend_header\n"),
@@ -195,7 +207,8 @@ TEST_F(MalformedScan, MissingFileDirectoryAndUnknownExtension) {
 // Drivers emit NaN or (0, 0, 0) for beams without a return: they are dropped, counted, and reported once.
 TEST_F(MalformedScan, UnusablePointsAreDroppedCountedAndWarned) {
   const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
-  const float xyz[][3] = {{1, 2, 3}, {nan, 0, 0}, {0, inf, 0}, {0, 0, -inf}, {0, 0, 0}, {0, 0, 0}, {4, 5, 6}, {0, 0, 1e-30f}};
+  const float xyz[][3] = {{1, 2, 3}, {nan, 0, 0}, {0, inf, 0}, {0, 0, -inf},
+                          {0, 0, 0}, {0, 0, 0},   {4, 5, 6},   {0, 0, 1e-30f}};
   std::string data;
   for (int i = 0; i < 8; ++i) {
     for (float v : xyz[i]) test::put(data, v);

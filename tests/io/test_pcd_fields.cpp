@@ -56,13 +56,14 @@ TEST(PcdFields, PaddingAndMultiElementFieldsAreSkipped) {
     test::put(data, float(i) + 0.5f);
     test::put(data, -1.0f);
     test::put(data, 2.0f);
-    data.append(4, '\x7f');                                 // _ U1 x4
+    data.append(4, '\x7f');                                // _ U1 x4
     for (int k = 0; k < 3; ++k) test::put(data, 9.0 * k);  // normal F8 x3
     test::put(data, uint16_t(7 + i));                      // ring
     test::put(data, float(10 * i));                        // intensity
   }
-  const PointCloud c = read_written("pad.pcd", header({"x y z _ normal ring intensity", "4 4 4 1 8 2 4", "F F F U F U F",
-                                                       "1 1 1 4 3 1 1", 3, 1, 3, "binary"}) + data);
+  const PointCloud c = read_written("pad.pcd", header({"x y z _ normal ring intensity", "4 4 4 1 8 2 4",
+                                                       "F F F U F U F", "1 1 1 4 3 1 1", 3, 1, 3, "binary"}) +
+                                                   data);
   ASSERT_EQ(c.size(), 3u);
   for (int i = 0; i < 3; ++i) {
     EXPECT_EQ(c.points[i].x, float(i) + 0.5f);
@@ -77,23 +78,26 @@ TEST(PcdFields, RingFromAnyIntegerType) {
   const std::vector<uint8_t> u1 = {0, 15, 63};
   const std::vector<int32_t> i4 = {1, 127, 200};
   const std::vector<uint64_t> u8 = {2, 31, 64};
-  EXPECT_EQ(read_written("u1.pcd", header({"x y z ring", "4 4 4 1", "F F F U", "1 1 1 1", 3, 1, 3, "binary"}) +
-                                       xyz_plus(3, u1)).ring,
+  EXPECT_EQ(read_written("u1.pcd",
+                         header({"x y z ring", "4 4 4 1", "F F F U", "1 1 1 1", 3, 1, 3, "binary"}) + xyz_plus(3, u1))
+                .ring,
             (std::vector<uint16_t>{0, 15, 63}));
-  EXPECT_EQ(read_written("i4.pcd", header({"x y z ring", "4 4 4 4", "F F F I", "1 1 1 1", 3, 1, 3, "binary"}) +
-                                       xyz_plus(3, i4)).ring,
+  EXPECT_EQ(read_written("i4.pcd",
+                         header({"x y z ring", "4 4 4 4", "F F F I", "1 1 1 1", 3, 1, 3, "binary"}) + xyz_plus(3, i4))
+                .ring,
             (std::vector<uint16_t>{1, 127, 200}));
-  EXPECT_EQ(read_written("u8.pcd", header({"x y z ring", "4 4 4 8", "F F F U", "1 1 1 1", 3, 1, 3, "binary"}) +
-                                       xyz_plus(3, u8)).ring,
+  EXPECT_EQ(read_written("u8.pcd",
+                         header({"x y z ring", "4 4 4 8", "F F F U", "1 1 1 1", 3, 1, 3, "binary"}) + xyz_plus(3, u8))
+                .ring,
             (std::vector<uint16_t>{2, 31, 64}));
 }
 
 TEST(PcdFields, IntensityAliasesLabelAndMoving) {
   const std::vector<float> v = {5.0f, 6.0f};
   for (const char* alias : {"intensity", "scalar_intensity", "i"}) {
-    const auto c = read_written(std::string(alias) + ".pcd",
-                                header({std::string("x y z ") + alias, "4 4 4 4", "F F F F", "1 1 1 1", 2, 1, 2,
-                                        "binary"}) + xyz_plus(2, v));
+    const auto c = read_written(
+        std::string(alias) + ".pcd",
+        header({std::string("x y z ") + alias, "4 4 4 4", "F F F F", "1 1 1 1", 2, 1, 2, "binary"}) + xyz_plus(2, v));
     EXPECT_EQ(c.intensity, v) << alias;
   }
   std::string data;
@@ -104,8 +108,8 @@ TEST(PcdFields, IntensityAliasesLabelAndMoving) {
     test::put(data, uint32_t(4 + i));  // label U4
     test::put(data, uint8_t(i));       // moving U1
   }
-  const auto c = read_written("label.pcd", header({"x y z label moving", "4 4 4 4 1", "F F F U U", "1 1 1 1 1", 2, 1,
-                                                   2, "binary"}) + data);
+  const auto c = read_written(
+      "label.pcd", header({"x y z label moving", "4 4 4 4 1", "F F F U U", "1 1 1 1 1", 2, 1, 2, "binary"}) + data);
   EXPECT_EQ(c.label, (std::vector<uint8_t>{4, 5}));
   EXPECT_EQ(c.moving, (std::vector<uint8_t>{0, 1}));
 }
@@ -113,8 +117,8 @@ TEST(PcdFields, IntensityAliasesLabelAndMoving) {
 TEST(PcdFields, RelativeFloatTimesAreKept) {
   const std::vector<float> t = {-0.05f, 0.0f, 0.05f};
   ScanReadReport report;
-  const auto c = read_written("time.pcd", header({"x y z time", "4 4 4 4", "F F F F", "1 1 1 1", 3, 1, 3, "binary"}) +
-                                              xyz_plus(3, t), &report);
+  const auto c = read_written(
+      "time.pcd", header({"x y z time", "4 4 4 4", "F F F F", "1 1 1 1", 3, 1, 3, "binary"}) + xyz_plus(3, t), &report);
   EXPECT_EQ(c.time, t);
   EXPECT_FALSE(report.has_absolute_time);
 }
@@ -123,8 +127,9 @@ TEST(PcdFields, AbsoluteDoubleTimesBecomeOffsetsFromTheEarliestPoint) {
   // Velodyne drivers (nebula, velodyne_pointcloud) store seconds since the epoch as a double.
   const std::vector<double> t = {1673400472.2, 1673400472.1, 1673400472.15};
   ScanReadReport report;
-  const auto c = read_written("abs.pcd", header({"x y z time_stamp", "4 4 4 8", "F F F F", "1 1 1 1", 3, 1, 3,
-                                                 "binary"}) + xyz_plus(3, t), &report);
+  const auto c = read_written(
+      "abs.pcd", header({"x y z time_stamp", "4 4 4 8", "F F F F", "1 1 1 1", 3, 1, 3, "binary"}) + xyz_plus(3, t),
+      &report);
   EXPECT_TRUE(report.has_absolute_time);
   EXPECT_EQ(report.absolute_time_origin, 1673400472.1);
   ASSERT_EQ(c.time.size(), 3u);
@@ -137,15 +142,16 @@ TEST(PcdFields, IntegerTimesAreNanoseconds) {
   // Ouster's `t`: U4 nanoseconds from the start of the scan.
   const std::vector<uint32_t> t = {0, 50'000'000, 99'999'000};
   ScanReadReport report;
-  const auto c = read_written("ouster.pcd", header({"x y z t", "4 4 4 4", "F F F U", "1 1 1 1", 3, 1, 3, "binary"}) +
-                                                xyz_plus(3, t), &report);
+  const auto c = read_written(
+      "ouster.pcd", header({"x y z t", "4 4 4 4", "F F F U", "1 1 1 1", 3, 1, 3, "binary"}) + xyz_plus(3, t), &report);
   EXPECT_FALSE(report.has_absolute_time);
   expect_times(c, {0.0, 0.05, 0.099999});
 
   // A U8 `timestamp` of nanoseconds since the epoch keeps nanosecond offsets.
   const std::vector<uint64_t> abs = {1673400472138016708ull, 1673400472138017708ull, 1673400472238016708ull};
-  const auto d = read_written("ns.pcd", header({"x y z timestamp", "4 4 4 8", "F F F U", "1 1 1 1", 3, 1, 3,
-                                                "binary"}) + xyz_plus(3, abs), &report);
+  const auto d = read_written(
+      "ns.pcd", header({"x y z timestamp", "4 4 4 8", "F F F U", "1 1 1 1", 3, 1, 3, "binary"}) + xyz_plus(3, abs),
+      &report);
   EXPECT_TRUE(report.has_absolute_time);
   EXPECT_NEAR(report.absolute_time_origin, 1673400472.138016708, 1e-6);
   expect_times(d, {0.0, 1e-6, 0.1});
@@ -161,23 +167,24 @@ TEST(PcdFields, RelativeTimeNamesWinOverAbsoluteOnes) {
     test::put(data, i * 1000u);         // t U4
   }
   ScanReadReport report;
-  const auto c = read_written("both.pcd", header({"x y z timestamp t", "4 4 4 8 4", "F F F F U", "1 1 1 1 1", 2, 1, 2,
-                                                  "binary"}) + data, &report);
+  const auto c = read_written(
+      "both.pcd", header({"x y z timestamp t", "4 4 4 8 4", "F F F F U", "1 1 1 1 1", 2, 1, 2, "binary"}) + data,
+      &report);
   expect_times(c, {0.0, 1e-6});
   EXPECT_FALSE(report.has_absolute_time);
 }
 
 TEST(PcdFields, WidthZeroFallsBackToPoints) {
   const std::vector<float> v = {1.0f, 2.0f, 3.0f, 4.0f};
-  const auto c = read_written("w0.pcd", header({"x y z intensity", "4 4 4 4", "F F F F", "1 1 1 1", 0, 0, 4,
-                                                "binary"}) + xyz_plus(4, v));
+  const auto c = read_written(
+      "w0.pcd", header({"x y z intensity", "4 4 4 4", "F F F F", "1 1 1 1", 0, 0, 4, "binary"}) + xyz_plus(4, v));
   EXPECT_EQ(c.intensity, v);
 }
 
 TEST(PcdFields, OrganisedCloudsUseWidthTimesHeight) {
   const std::vector<float> v = {1, 2, 3, 4, 5, 6};
-  const auto c = read_written("org.pcd", header({"x y z intensity", "4 4 4 4", "F F F F", "1 1 1 1", 3, 2, 6,
-                                                 "binary"}) + xyz_plus(6, v));
+  const auto c = read_written(
+      "org.pcd", header({"x y z intensity", "4 4 4 4", "F F F F", "1 1 1 1", 3, 2, 6, "binary"}) + xyz_plus(6, v));
   EXPECT_EQ(c.size(), 6u);
 }
 
@@ -186,12 +193,12 @@ TEST(PcdFields, OrganisedCloudsUseWidthTimesHeight) {
 TEST(PcdFields, PclCompressedLayoutWithPaddingAndMixedSizes) {
   const std::size_t n = 500;
   std::string raw;
-  for (std::size_t i = 0; i < n; ++i) test::put(raw, 0.25f * i + 1.0f);             // x
-  for (std::size_t i = 0; i < n; ++i) test::put(raw, -0.5f * i);                    // y
-  for (std::size_t i = 0; i < n; ++i) test::put(raw, 3.0f);                         // z
-  raw.append(n * 3, '\x55');                                                        // _ U1 x3
-  for (std::size_t i = 0; i < n; ++i) test::put(raw, uint16_t(i % 16));            // ring
-  for (std::size_t i = 0; i < n; ++i) test::put(raw, 1673400472.0 + 1e-4 * i);     // time_stamp F8
+  for (std::size_t i = 0; i < n; ++i) test::put(raw, 0.25f * i + 1.0f);         // x
+  for (std::size_t i = 0; i < n; ++i) test::put(raw, -0.5f * i);                // y
+  for (std::size_t i = 0; i < n; ++i) test::put(raw, 3.0f);                     // z
+  raw.append(n * 3, '\x55');                                                    // _ U1 x3
+  for (std::size_t i = 0; i < n; ++i) test::put(raw, uint16_t(i % 16));         // ring
+  for (std::size_t i = 0; i < n; ++i) test::put(raw, 1673400472.0 + 1e-4 * i);  // time_stamp F8
   std::string stream(raw.size() * 2, '\0');
   const unsigned compressed = lzf_compress(raw.data(), raw.size(), stream.data(), stream.size());
   ASSERT_GT(compressed, 0u);
@@ -201,8 +208,11 @@ TEST(PcdFields, PclCompressedLayoutWithPaddingAndMixedSizes) {
   data += stream.substr(0, compressed);
   data.append(1000, '\0');
   ScanReadReport report;
-  const auto c = read_written("pcl.pcd", header({"x y z _ ring time_stamp", "4 4 4 1 2 8", "F F F U U F",
-                                                 "1 1 1 3 1 1", n, 1, n, "binary_compressed"}) + data, &report);
+  const auto c = read_written(
+      "pcl.pcd",
+      header({"x y z _ ring time_stamp", "4 4 4 1 2 8", "F F F U U F", "1 1 1 3 1 1", n, 1, n, "binary_compressed"}) +
+          data,
+      &report);
   ASSERT_EQ(c.size(), n);
   EXPECT_TRUE(report.has_absolute_time);
   EXPECT_EQ(report.absolute_time_origin, 1673400472.0);
@@ -217,8 +227,9 @@ TEST(PcdFields, PclCompressedLayoutWithPaddingAndMixedSizes) {
 TEST(PcdFields, AsciiWithIntegersAndNaN) {
   const std::string text = "1.5 -2 3e1 7 0.01\nnan 1 1 3 0.02\n\n4 5 6 65535 -0.03\n";
   ScanReadReport report;
-  const auto c = read_written("ascii.pcd", header({"x y z ring time", "4 4 4 2 4", "F F F U F", "1 1 1 1 1", 3, 1, 3,
-                                                   "ascii"}) + text, &report);
+  const auto c = read_written(
+      "ascii.pcd", header({"x y z ring time", "4 4 4 2 4", "F F F U F", "1 1 1 1 1", 3, 1, 3, "ascii"}) + text,
+      &report);
   EXPECT_EQ(report.points_in_file, 3u);
   EXPECT_EQ(report.dropped_nonfinite, 1u);
   ASSERT_EQ(c.size(), 2u);

@@ -29,7 +29,8 @@ std::vector<Encoding> all_encodings() {
       {"ply_ascii", ".ply", [](const P& p, const PointCloud& c) { write_ply(p, c, PlyEncoding::kAscii); }},
       {"ply_binary_le", ".ply",
        [](const P& p, const PointCloud& c) { write_ply(p, c, PlyEncoding::kBinaryLittleEndian); }},
-      {"ply_binary_be", ".ply", [](const P& p, const PointCloud& c) { write_ply(p, c, PlyEncoding::kBinaryBigEndian); }},
+      {"ply_binary_be", ".ply",
+       [](const P& p, const PointCloud& c) { write_ply(p, c, PlyEncoding::kBinaryBigEndian); }},
   };
 }
 

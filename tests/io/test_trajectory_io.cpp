@@ -49,7 +49,8 @@ TEST(TrajectoryIo, TumRoundTripKeepsStampsExactly) {
     EXPECT_LT((back.poses[i].linear() - t.poses[i].linear()).norm(), 1e-14);
   }
   const std::string text = test::read_file(dir / "a.txt");
-  EXPECT_EQ(text.find('e'), std::string::npos) << "stamps and values in plain notation expected:\n" << text.substr(0, 200);
+  EXPECT_EQ(text.find('e'), std::string::npos) << "stamps and values in plain notation expected:\n"
+                                               << text.substr(0, 200);
 }
 
 TEST(TrajectoryIo, WritersAreDeterministic) {

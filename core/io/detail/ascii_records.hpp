@@ -12,8 +12,8 @@
 namespace canyon::io_detail {
 
 struct AsciiRecords {
-  std::string bytes;             // count records of record_size bytes
-  std::size_t record_size = 0;   // sum of the fields' bytes()
+  std::string bytes;                 // count records of record_size bytes
+  std::size_t record_size = 0;       // sum of the fields' bytes()
   std::vector<std::size_t> offsets;  // of each field inside a record
 };
 

@@ -9,7 +9,8 @@ namespace canyon::io_detail {
 // Throws InputError "file <path>: <problem>", the one shape of every I/O error message.
 [[noreturn]] void throw_file_error(const std::filesystem::path& path, const std::string& problem);
 
-// The file's bytes; throws when it is missing, a directory or unreadable.
+// The file's bytes, into `out` (replaced); throws when it is missing, a directory or unreadable.
+void read_file_bytes(const std::filesystem::path& path, std::string& out);
 std::string read_file_bytes(const std::filesystem::path& path);
 
 // Replaces the file with `bytes`; throws when it cannot be written completely.

@@ -13,7 +13,7 @@ namespace canyon::io_detail {
 struct PointTimes {
   std::vector<float> seconds;  // relative to `origin` when absolute
   bool absolute = false;
-  double origin = 0.0;         // seconds; the earliest time in the file when absolute
+  double origin = 0.0;  // seconds; the earliest time in the file when absolute
 };
 
 // Reads the time field's column (see visit_column) and converts it.
