@@ -5,7 +5,8 @@
 // E = (P_f^-1 P_l)^-1 (Q_f^-1 Q_l), with P the estimate and Q the ground truth;
 // t_err = |t(E)| / L and r_err = acos(clamp((tr R(E) - 1) / 2)) / L.
 // Like the devkit, path lengths, errors and their means are single precision: a segment may end one
-// frame off a double computation, and a rotation error below ~5e-4 rad reads as 0.
+// frame off a double computation, and rotation errors come in steps of a few 1e-4 rad (smaller ones
+// read as 0).
 #include <cstddef>
 #include <vector>
 

@@ -122,7 +122,8 @@ IndexPairs select_pose_pairs(const Trajectory& trajectory, const PairOptions& op
       break;
     case DeltaUnit::kDegrees:
     case DeltaUnit::kRadians: {
-      // Angle-axis angles lie in [0, pi]; both units are compared in radians.
+      // Angle-axis angles lie in [0, pi]. Sums and delta are compared in radians (some evo versions
+      // compare a sum in degrees with a delta converted to radians).
       const double to_radians = options.unit == DeltaUnit::kDegrees ? M_PI / 180.0 : 1.0;
       if (delta * to_radians > M_PI) throw InputError(describe(options) + ": an angular delta cannot exceed 180 degrees");
       pairs = pairs_by_angle(trajectory, delta * to_radians, delta * options.rel_delta_tol * to_radians,

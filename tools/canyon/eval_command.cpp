@@ -110,7 +110,7 @@ auto about_files(const EvalArgs& a, Step step) {
   }
 }
 
-// Flags that only one metric reads are refused elsewhere rather than ignored.
+// A flag that the chosen metric or format does not read is an error rather than silently ignored.
 void check_flags(const CLI::App& sub, const EvalArgs& a) {
   const auto refuse = [&](const char* flag, const char* metrics) {
     if (sub.count(flag) > 0) throw InputError(std::string(flag) + " applies to " + metrics + " only, not to " + a.metric);
