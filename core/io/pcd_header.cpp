@@ -12,6 +12,10 @@ namespace {
 
 using Words = std::vector<std::string_view>;
 
+// PCL's largest descriptors (FPFH, VFH) have a few hundred elements; a far larger COUNT is a corrupt header, and
+// bounding it keeps the point size from overflowing.
+constexpr uint64_t kMaxElements = 1u << 20;
+
 bool is_pcd_keyword(std::string_view w) {
   for (const char* k :
        {"VERSION", "FIELDS", "COLUMNS", "SIZE", "TYPE", "COUNT", "WIDTH", "HEIGHT", "VIEWPOINT", "POINTS", "DATA"}) {
@@ -146,7 +150,7 @@ std::vector<FieldSpec> build_fields(const RawHeader& raw, const HeaderParser& pa
     fields[k].type = parse_type((*raw.types)[k], (*raw.sizes)[k], fields[k].name, parser);
     if (raw.counts) {
       uint64_t count = 0;
-      if (!parse_number((*raw.counts)[k], count) || count == 0 || count > (1u << 20)) {
+      if (!parse_number((*raw.counts)[k], count) || count == 0 || count > kMaxElements) {
         parser.fail("field '" + fields[k].name + "': COUNT '" + std::string((*raw.counts)[k]) +
                     "' is not a positive element count");
       }

@@ -63,8 +63,8 @@ void drop_unusable_points(PointCloud& cloud, ScanReadReport& report) {
 PointCloud read_scan(const std::filesystem::path& path, ScanReadReport* report) {
   const ScanFormat format = format_of(path);
   io_detail::ScratchLease lease(io_detail::ScratchSlot::kFileBytes);
-  const std::string& bytes = lease.bytes();
-  io_detail::read_file_bytes(path, lease.bytes());
+  std::string& bytes = lease.bytes();
+  io_detail::read_file_bytes(path, bytes);
   if (bytes.empty()) throw_file_error(path, "empty file");
   ScanReadReport local;
   PointCloud cloud;

@@ -5,7 +5,9 @@
 // scan's stamp) and an optional factors.csv (one row per frame, see the simulator).
 //
 // Stamps come from times.txt; else from file names that are numbers of 16 or more digits (nanoseconds)
-// or contain a decimal point (seconds); else from index * period.
+// or contain a decimal point (seconds); else from index * period. Scans under scans/ or velodyne/ win over
+// scan files in the directory itself. Stamps from file names also order the scans: 1.10 s comes before 1.5 s,
+// which natural order reverses.
 #include <filesystem>
 #include <optional>
 #include <string>
