@@ -8,9 +8,11 @@ add_executable(canyon_cli
   canyon/progress.cpp
   canyon/register_command.cpp
   canyon/eval_command.cpp
+  canyon/simulate_command.cpp
 )
-target_link_libraries(canyon_cli PRIVATE canyon CLI11::CLI11)
+target_link_libraries(canyon_cli PRIVATE canyon canyon_sim CLI11::CLI11)
 set_target_properties(canyon_cli PROPERTIES OUTPUT_NAME canyon RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 install(TARGETS canyon_cli)
 
+add_subdirectory(sim)
 add_subdirectory(example)

@@ -12,5 +12,6 @@ using Command = std::function<int()>;
 Command add_odometry_command(CLI::App& app);
 Command add_register_command(CLI::App& app);
 Command add_eval_command(CLI::App& app);
+Command add_simulate_command(CLI::App& app);
 
 }  // namespace canyon::cli
