@@ -18,7 +18,13 @@ AccuracyReport evaluate_accuracy(const Trajectory& ground_truth, const Trajector
   r.rpe_translation = eval::relative_pose_error(ground_truth, estimate, rpe).statistics;
   rpe.relation = eval::PoseRelation::kAngleDeg;
   r.rpe_rotation_deg = eval::relative_pose_error(ground_truth, estimate, rpe).statistics;
-  const eval::Alignment aligned = eval::align_trajectory(estimate, ground_truth, eval::AlignmentMode::kSe3);
+  eval::Alignment aligned;
+  try {
+    aligned = eval::align_trajectory(estimate, ground_truth, eval::AlignmentMode::kSe3);
+  } catch (const InputError&) {
+    aligned = eval::align_trajectory(estimate, ground_truth, eval::AlignmentMode::kOrigin);
+    r.ape_alignment = "origin";
+  }
   r.ape_translation = eval::absolute_pose_error(ground_truth, aligned.aligned).statistics;
   return r;
 }
@@ -31,7 +37,8 @@ nlohmann::json to_json(const eval::Statistics& s) {
 nlohmann::json to_json(const AccuracyReport& r) {
   return {{"rpe_translation_m", to_json(r.rpe_translation)},
           {"rpe_rotation_deg", to_json(r.rpe_rotation_deg)},
-          {"ape_translation_se3_m", to_json(r.ape_translation)}};
+          {"ape_translation_m", to_json(r.ape_translation)},
+          {"ape_alignment", r.ape_alignment}};
 }
 
 }  // namespace canyon

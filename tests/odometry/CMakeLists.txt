@@ -1,2 +1,3 @@
 canyon_test(test_kitti_consistency test_kitti_consistency.cpp)
 canyon_test(test_determinism test_determinism.cpp)
+canyon_test(test_drift test_drift.cpp)

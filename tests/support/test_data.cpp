@@ -15,7 +15,7 @@ std::filesystem::path data_dir() {
 
 std::filesystem::path bin_dir() {
   const char* env = std::getenv("CANYON_BIN_DIR");
-  return env ? std::filesystem::path(env) : std::filesystem::current_path();
+  return env ? std::filesystem::path(env) : std::filesystem::path(CANYON_DEFAULT_BIN_DIR);
 }
 
 std::filesystem::path temp_dir(const std::string& name) {

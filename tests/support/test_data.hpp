@@ -10,7 +10,7 @@ namespace canyon::test {
 
 // Empty when CANYON_DATA is unset or does not exist.
 std::filesystem::path data_dir();
-// The folder of the canyon binary (CANYON_BIN_DIR, set by CTest).
+// The folder of the canyon program: CANYON_BIN_DIR, else the build tree's bin/.
 std::filesystem::path bin_dir();
 // A fresh empty directory under the system temp folder.
 std::filesystem::path temp_dir(const std::string& name);

@@ -37,8 +37,9 @@ void print_table(const nlohmann::json& summary, const std::string& out) {
     std::printf("  RPE rotation (1 frame)     rmse %.4f deg  mean %.4f deg  max %.4f deg\n",
                 a["rpe_rotation_deg"]["rmse"].get<double>(), a["rpe_rotation_deg"]["mean"].get<double>(),
                 a["rpe_rotation_deg"]["max"].get<double>());
-    std::printf("  APE (SE(3) aligned)        rmse %.4f m    max %.4f m\n",
-                a["ape_translation_se3_m"]["rmse"].get<double>(), a["ape_translation_se3_m"]["max"].get<double>());
+    std::printf("  APE (%s aligned)%*s rmse %.4f m    max %.4f m\n", a["ape_alignment"].get<std::string>().c_str(),
+                int(11 - a["ape_alignment"].get<std::string>().size()), "", a["ape_translation_m"]["rmse"].get<double>(),
+                a["ape_translation_m"]["max"].get<double>());
   }
   std::printf("\n%zu frames, %.1f frames/s; outputs in %s (poses_kitti.txt, poses_tum.txt, frames.csv, "
               "summary.json)\n",

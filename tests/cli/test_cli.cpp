@@ -1,0 +1,132 @@
+// The canyon program end to end: odometry on a generated sequence with ground truth, register, and clear
+// errors (non-zero exit, the file named) for bad input.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "core/io/scan_io.hpp"
+#include "core/io/trajectory_io.hpp"
+#include "tests/support/synthetic_sequence.hpp"
+#include "core/backend/backend.hpp"
+#include "tests/support/test_data.hpp"
+
+namespace canyon {
+namespace {
+
+struct Result {
+  int status;
+  std::string output;  // stdout and stderr
+};
+
+Result run(const std::string& args) {
+  const std::string cmd = (test::bin_dir() / "canyon").string() + " " + args + " 2>&1";
+  Result r{0, ""};
+  FILE* p = popen(cmd.c_str(), "r");
+  std::array<char, 4096> buf;
+  while (p && fgets(buf.data(), buf.size(), p)) r.output += buf.data();
+  r.status = p ? pclose(p) : -1;
+  return r;
+}
+
+std::filesystem::path make_sequence(int frames) {
+  const auto dir = test::temp_dir("cli_seq");
+  test::write_street_sequence(dir, frames);
+  return dir;
+}
+
+class Cli : public testing::Test {
+ protected:
+  void SetUp() override {
+    if (!std::filesystem::exists(test::bin_dir() / "canyon")) GTEST_SKIP() << "canyon binary not built";
+  }
+};
+
+TEST_F(Cli, OdometryWritesTrajectoriesTimesAndSummary) {
+  const auto seq = make_sequence(6);
+  const auto out = test::temp_dir("cli_out");
+  for (const char* method : {"gicp", "vgicp"}) {
+    const Result r = run("odometry " + seq.string() + " --backend cpu --method " + method + " -o " + (out / method).string());
+    ASSERT_EQ(r.status, 0) << r.output;
+    for (const char* f : {"poses_kitti.txt", "poses_tum.txt", "frames.csv", "summary.json"})
+      EXPECT_TRUE(std::filesystem::exists(out / method / f)) << f;
+    const auto est = read_trajectory(out / method / "poses_kitti.txt", TrajectoryFormat::kKitti);
+    EXPECT_EQ(est.size(), 6u);
+    const nlohmann::json s = nlohmann::json::parse(std::ifstream(out / method / "summary.json"));
+    EXPECT_EQ(s["frames"], 6);
+    EXPECT_EQ(s["parameters"]["method"], method);
+    EXPECT_TRUE(s["canyon"].contains("git_revision"));
+    EXPECT_LT(s["accuracy"]["rpe_translation_m"]["rmse"].get<double>(), 0.02) << method;
+    EXPECT_TRUE(s["time_ms"].contains("total"));
+    // frames.csv: a header and one row per frame.
+    std::ifstream csv(out / method / "frames.csv");
+    int rows = 0;
+    for (std::string line; std::getline(csv, line);) ++rows;
+    EXPECT_EQ(rows, 7);
+  }
+}
+
+TEST_F(Cli, RegisterPrintsTransformAsJson) {
+  const auto seq = make_sequence(2);
+  const Result r = run("register " + (seq / "scans/000000.pcd").string() + " " + (seq / "scans/000001.pcd").string() +
+                    " --backend cpu --json");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const nlohmann::json j = nlohmann::json::parse(r.output.substr(r.output.find('{')));
+  EXPECT_NEAR(j["T_target_source"][0][3].get<double>(), 1.0, 0.02);
+  EXPECT_TRUE(j["converged"].get<bool>());
+}
+
+TEST_F(Cli, BadInputNamesTheFileAndFails) {
+  const auto dir = test::temp_dir("cli_bad");
+  // A missing sequence.
+  Result r = run("odometry " + (dir / "nowhere").string() + " -o " + (dir / "o").string());
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.output.find("nowhere"), std::string::npos) << r.output;
+  // A truncated scan inside a sequence.
+  const auto seq = make_sequence(2);
+  const auto bad = seq / "scans/000001.pcd";
+  std::filesystem::resize_file(bad, std::filesystem::file_size(bad) / 2);
+  r = run("odometry " + seq.string() + " --backend cpu -o " + (dir / "o2").string());
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.output.find("000001.pcd"), std::string::npos) << r.output;
+  // A scan with too few points for the method.
+  PointCloud tiny;
+  for (int i = 0; i < 5; ++i) tiny.points.push_back({float(i), 1.0f, 0.0f});
+  write_scan(dir / "tiny.pcd", tiny);
+  r = run("register " + (dir / "tiny.pcd").string() + " " + (dir / "tiny.pcd").string() + " --backend cpu");
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.output.find("needs at least"), std::string::npos) << r.output;
+  // An unknown method and an invalid parameter.
+  r = run("register " + (dir / "tiny.pcd").string() + " " + (dir / "tiny.pcd").string() + " --method foo");
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.output.find("unknown method"), std::string::npos) << r.output;
+  r = run("register " + (dir / "tiny.pcd").string() + " " + (dir / "tiny.pcd").string() + " --neighbor-voxels 5");
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.output.find("neighbor_voxels"), std::string::npos) << r.output;
+}
+
+TEST_F(Cli, NanPointsAreDroppedWithAWarning) {
+  const auto seq = make_sequence(2);
+  PointCloud c = read_scan(seq / "scans/000001.pcd");
+  c.points[0] = {NAN, 0.0f, 0.0f};
+  c.points[1] = {0.0f, 0.0f, 0.0f};
+  write_scan(seq / "scans/000001.pcd", c);
+  const Result r = run("register " + (seq / "scans/000000.pcd").string() + " " + (seq / "scans/000001.pcd").string() +
+                    " --backend cpu");
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("dropped 2"), std::string::npos) << r.output;
+}
+
+TEST_F(Cli, CudaBackendWithoutGpuIsAClearError) {
+  std::string why;
+  if (cuda_backend_available(&why)) GTEST_SKIP() << "a GPU is present";
+  const auto seq = make_sequence(2);
+  const Result r = run("odometry " + seq.string() + " --backend cuda -o " + (seq / "o").string());
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.output.find("--backend cuda"), std::string::npos) << r.output;
+}
+
+}  // namespace
+}  // namespace canyon

@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages canyon builds with, when any is missing. CUDA is never installed: the
+# build finds nvcc if the machine has it and builds the CPU backend alone otherwise.
+# Usage: tools/scripts/install_deps.sh [--bench]   (--bench adds PCL, matplotlib and snakemake)
+set -euo pipefail
+packages=(build-essential cmake ninja-build git pkg-config libeigen3-dev libnanoflann-dev libcli11-dev
+          nlohmann-json3-dev robin-map-dev liblzf-dev libembree-dev libgtest-dev)
+if [[ "${1:-}" == "--bench" ]]; then
+  packages+=(libpcl-dev python3-matplotlib python3-numpy snakemake)
+fi
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  echo "canyon: installing ${missing[*]}" >&2
+  sudo_cmd=()
+  [[ $(id -u) -ne 0 ]] && sudo_cmd=(sudo)
+  "${sudo_cmd[@]}" apt-get update -q
+  DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}"
+fi
