@@ -1,1 +1,3 @@
+add_subdirectory(registration)
+add_subdirectory(cuda)
 add_subdirectory(sim)

@@ -1,0 +1,98 @@
+#include "cuda/downsample.hpp"
+
+#include "core/math/voxel_key.hpp"
+#include "cuda/check.hpp"
+#include "cuda/launch.hpp"
+#include "cuda/sort_by_voxel.hpp"
+
+namespace canyon::cuda {
+namespace {
+
+__device__ bool in_range(Vec3f p, float min_sq, float max_sq) {
+  const float r2 = squared_norm(p);
+  return r2 > min_sq && r2 <= max_sq;
+}
+
+__global__ void range_filter_keys(const Vec3f* points, uint32_t n, float min_sq, float max_sq, float inv_leaf,
+                                  uint64_t* keys, uint32_t* indices) {
+  const uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
+  if (i >= n) return;
+  const Vec3f p = points[i];
+  keys[i] = in_range(p, min_sq, max_sq) ? voxel_key(p, inv_leaf) : kInvalidVoxelKey;
+  indices[i] = i;
+}
+
+// One thread per voxel, at the first entry of its run: the run is in point order, so the double sum adds
+// the points in the order the CPU backend adds them.
+__global__ void voxel_centroids(const uint64_t* keys, const uint32_t* indices, const uint32_t* heads,
+                                const uint32_t* voxel_ids, uint32_t n, const Vec3f* points, Vec3f* centroids,
+                                HostScalars* host) {
+  const uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
+  if (i >= n) return;
+  if (i == n - 1) host->count = voxel_ids[i] + heads[i];
+  if (!heads[i]) return;
+  const uint64_t key = keys[i];
+  Vec3d sum{0, 0, 0};
+  uint32_t j = i;
+  do {
+    sum = sum + cast_v3<double>(points[indices[j]]);
+    ++j;
+  } while (j < n && keys[j] == key);
+  centroids[voxel_ids[i]] = cast_v3<float>((1.0 / (j - i)) * sum);
+}
+
+__global__ void mark_in_range(const Vec3f* points, uint32_t n, float min_sq, float max_sq, uint32_t* keep) {
+  const uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
+  if (i >= n) return;
+  keep[i] = in_range(points[i], min_sq, max_sq) ? 1u : 0u;
+}
+
+__global__ void compact_in_range(const Vec3f* points, const uint32_t* keep, const uint32_t* slots, uint32_t n,
+                                 Vec3f* out, HostScalars* host) {
+  const uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
+  if (i >= n) return;
+  if (i == n - 1) host->count = slots[i] + keep[i];
+  if (keep[i]) out[slots[i]] = points[i];
+}
+
+}  // namespace
+
+DownsampledPoints downsample(const std::shared_ptr<DeviceContext>& ctx, const Vec3f* points, std::size_t n,
+                             const DownsampleParams& params) {
+  DownsampledPoints out;
+  if (n == 0) return out;
+  const float min_sq = params.min_range * params.min_range;
+  const float max_sq = params.max_range * params.max_range;
+  const cudaStream_t stream = ctx->stream();
+  const uint32_t count = uint32_t(n);
+  out.points = DeviceBuffer<Vec3f>(ctx, n, "the downsampled points");
+  DeviceBuffer<uint32_t> flags(ctx, n, "the downsampling flags");
+  DeviceBuffer<uint32_t> slots(ctx, n, "the downsampling output slots");
+
+  if (params.leaf <= 0.0f) {
+    mark_in_range<<<blocks_for(n), kThreads, 0, stream>>>(points, count, min_sq, max_sq, flags.data());
+    CANYON_CUDA_CHECK_LAUNCH("mark_in_range");
+    exclusive_sum(ctx, flags.data(), slots.data(), n);
+    compact_in_range<<<blocks_for(n), kThreads, 0, stream>>>(points, flags.data(), slots.data(), count,
+                                                             out.points.data(), ctx->device_scalars());
+    CANYON_CUDA_CHECK_LAUNCH("compact_in_range");
+  } else {
+    KeyedIndices pairs{DeviceBuffer<uint64_t>(ctx, n, "the voxel keys"),
+                       DeviceBuffer<uint32_t>(ctx, n, "the voxel sort's indices")};
+    range_filter_keys<<<blocks_for(n), kThreads, 0, stream>>>(points, count, min_sq, max_sq, 1.0f / params.leaf,
+                                                              pairs.keys.data(), pairs.indices.data());
+    CANYON_CUDA_CHECK_LAUNCH("range_filter_keys");
+    pairs = sort_by_key(ctx, std::move(pairs), n);
+    mark_runs(ctx, pairs.keys.data(), n, flags.data());
+    exclusive_sum(ctx, flags.data(), slots.data(), n);
+    voxel_centroids<<<blocks_for(n), kThreads, 0, stream>>>(pairs.keys.data(), pairs.indices.data(), flags.data(),
+                                                            slots.data(), count, points, out.points.data(),
+                                                            ctx->device_scalars());
+    CANYON_CUDA_CHECK_LAUNCH("voxel_centroids");
+  }
+  ctx->synchronize();
+  out.count = ctx->host_scalars().count;
+  return out;
+}
+
+}  // namespace canyon::cuda

@@ -1,0 +1,105 @@
+#include "cuda/linearize.hpp"
+
+#include <climits>
+
+#include "core/math/gicp_factor.hpp"
+#include "core/math/voxel_key.hpp"
+#include "cuda/check.hpp"
+#include "cuda/fixed_order_reduce.cuh"
+
+namespace canyon::cuda {
+namespace {
+
+struct ReduceArgs {
+  LinearSystem6* partials;
+  unsigned* ticket;
+  LinearSystem6* result;
+};
+
+__global__ void __launch_bounds__(kReduceThreads)
+    linearize_nearest_kernel(GridArgs grid, const Vec3f* target_points, const Sym3f* target_covariances,
+                             SourceView source, Rigidf T, float max_sq, RobustKernel kernel, ReduceArgs reduce) {
+  LinearSystem6 acc;
+  clear(acc);
+  const uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
+  if (i < source.size) {
+    const Vec3f p = source.points[i];
+    NeighborList best;
+    best.reset(1);
+    search_grid(grid_view(grid), apply(T, p), max_sq, INT_MAX, best);
+    if (best.count == 1) {
+      const uint32_t j = best.index[0];
+      if (source.covariances) {
+        accumulate_gicp_factor(T, p, source.covariances[i], target_points[j], target_covariances[j], kernel, acc);
+      } else {
+        accumulate_point_to_point_factor(T, p, target_points[j], kernel, acc);
+      }
+    }
+  }
+  reduce_to_host(acc, reduce.partials, reduce.ticket, reduce.result);
+}
+
+__global__ void __launch_bounds__(kReduceThreads)
+    linearize_voxels_kernel(CellTableView cells, const Vec3f* means, const Sym3f* covariances, float inv_resolution,
+                            SourceView source, Rigidf T, NeighborOffsets offsets, RobustKernel kernel,
+                            ReduceArgs reduce) {
+  LinearSystem6 acc;
+  clear(acc);
+  const uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
+  if (i < source.size) {
+    const Vec3f p = source.points[i];
+    const Sym3f cov = source.covariances[i];
+    const VoxelCoord c = voxel_coord(apply(T, p), inv_resolution);
+    for (int o = 0; o < offsets.count; ++o) {
+      CellRun voxel;
+      if (!find_run(cells, voxel_key(c + offsets.offset[o]), voxel)) continue;
+      accumulate_gicp_factor(T, p, cov, means[voxel.start], covariances[voxel.start], kernel, acc);
+    }
+  }
+  reduce_to_host(acc, reduce.partials, reduce.ticket, reduce.result);
+}
+
+unsigned reduce_blocks(std::size_t n) { return unsigned((n + kReduceThreads - 1) / kReduceThreads); }
+
+ReduceArgs reduce_args(DeviceContext& ctx, unsigned blocks) {
+  return ReduceArgs{ctx.reduce_partials(blocks), ctx.reduce_ticket(), &ctx.device_scalars()->system};
+}
+
+LinearSystem6 finish(DeviceContext& ctx) {
+  ctx.synchronize();
+  return ctx.host_scalars().system;
+}
+
+LinearSystem6 empty_system() {
+  LinearSystem6 s;
+  clear(s);
+  return s;
+}
+
+}  // namespace
+
+LinearSystem6 linearize_nearest(const std::shared_ptr<DeviceContext>& ctx, const NeighborGrid& grid,
+                                const Vec3f* target_points, const Sym3f* target_covariances, const SourceView& source,
+                                const Rigidf& T, const CorrespondenceParams& params) {
+  if (source.size == 0 || grid.points.size() == 0) return empty_system();
+  const unsigned blocks = reduce_blocks(source.size);
+  const float max_sq = params.max_distance * params.max_distance;
+  linearize_nearest_kernel<<<blocks, kReduceThreads, 0, ctx->stream()>>>(
+      grid_args(grid), target_points, target_covariances, source, T, max_sq, params.kernel,
+      reduce_args(*ctx, blocks));
+  CANYON_CUDA_CHECK_LAUNCH("linearize_nearest_kernel");
+  return finish(*ctx);
+}
+
+LinearSystem6 linearize_voxels(const std::shared_ptr<DeviceContext>& ctx, const VoxelMapBuffers& map,
+                               const SourceView& source, const Rigidf& T, const CorrespondenceParams& params) {
+  if (source.size == 0) return empty_system();
+  const unsigned blocks = reduce_blocks(source.size);
+  linearize_voxels_kernel<<<blocks, kReduceThreads, 0, ctx->stream()>>>(
+      CellTableView{map.slots.data(), map.mask}, map.means.data(), map.covariances.data(), 1.0f / map.resolution,
+      source, T, make_neighbor_offsets(params.neighbor_voxels), params.kernel, reduce_args(*ctx, blocks));
+  CANYON_CUDA_CHECK_LAUNCH("linearize_voxels_kernel");
+  return finish(*ctx);
+}
+
+}  // namespace canyon::cuda

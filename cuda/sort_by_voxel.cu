@@ -1,0 +1,53 @@
+#include "cuda/sort_by_voxel.hpp"
+
+#include <cub/device/device_radix_sort.cuh>
+#include <cub/device/device_scan.cuh>
+
+#include "core/math/voxel_key.hpp"
+#include "cuda/check.hpp"
+#include "cuda/launch.hpp"
+
+namespace canyon::cuda {
+namespace {
+
+__global__ void mark_runs_kernel(const uint64_t* keys, uint32_t n, uint32_t* flags) {
+  const uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
+  if (i >= n) return;
+  const uint64_t key = keys[i];
+  flags[i] = key != kInvalidVoxelKey && (i == 0 || keys[i - 1] != key) ? 1u : 0u;
+}
+
+}  // namespace
+
+KeyedIndices sort_by_key(const std::shared_ptr<DeviceContext>& ctx, KeyedIndices pairs, std::size_t n) {
+  if (n < 2) return pairs;
+  DeviceBuffer<uint64_t> keys_alt(ctx, n, "the voxel sort's keys");
+  DeviceBuffer<uint32_t> indices_alt(ctx, n, "the voxel sort's indices");
+  cub::DoubleBuffer<uint64_t> keys(pairs.keys.data(), keys_alt.data());
+  cub::DoubleBuffer<uint32_t> values(pairs.indices.data(), indices_alt.data());
+  std::size_t temp_bytes = 0;
+  CANYON_CUDA_CHECK(cub::DeviceRadixSort::SortPairs(nullptr, temp_bytes, keys, values, int(n), 0, 64, ctx->stream()));
+  DeviceBuffer<unsigned char> temp(ctx, temp_bytes, "the voxel sort's scratch");
+  CANYON_CUDA_CHECK(
+      cub::DeviceRadixSort::SortPairs(temp.data(), temp_bytes, keys, values, int(n), 0, 64, ctx->stream()));
+  KeyedIndices out;
+  out.keys = keys.Current() == pairs.keys.data() ? std::move(pairs.keys) : std::move(keys_alt);
+  out.indices = values.Current() == pairs.indices.data() ? std::move(pairs.indices) : std::move(indices_alt);
+  return out;
+}
+
+void mark_runs(const std::shared_ptr<DeviceContext>& ctx, const uint64_t* keys, std::size_t n, uint32_t* flags) {
+  if (n == 0) return;
+  mark_runs_kernel<<<blocks_for(n), kThreads, 0, ctx->stream()>>>(keys, uint32_t(n), flags);
+  CANYON_CUDA_CHECK_LAUNCH("mark_runs_kernel");
+}
+
+void exclusive_sum(const std::shared_ptr<DeviceContext>& ctx, const uint32_t* in, uint32_t* out, std::size_t n) {
+  if (n == 0) return;
+  std::size_t temp_bytes = 0;
+  CANYON_CUDA_CHECK(cub::DeviceScan::ExclusiveSum(nullptr, temp_bytes, in, out, int(n), ctx->stream()));
+  DeviceBuffer<unsigned char> temp(ctx, temp_bytes, "the prefix sum's scratch");
+  CANYON_CUDA_CHECK(cub::DeviceScan::ExclusiveSum(temp.data(), temp_bytes, in, out, int(n), ctx->stream()));
+}
+
+}  // namespace canyon::cuda

@@ -1,0 +1,85 @@
+#include "cuda/voxel_map.hpp"
+
+#include "core/math/voxel_key.hpp"
+#include "cuda/check.hpp"
+#include "cuda/launch.hpp"
+#include "cuda/sort_by_voxel.hpp"
+
+namespace canyon::cuda {
+namespace {
+
+__global__ void voxel_map_keys(const Vec3f* points, uint32_t n, float inv_resolution, uint64_t* keys,
+                               uint32_t* indices) {
+  const uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
+  if (i >= n) return;
+  keys[i] = voxel_key(points[i], inv_resolution);
+  indices[i] = i;
+}
+
+// One thread per voxel, at the first entry of its run (runs are in point order).
+__global__ void reduce_voxels(const uint64_t* keys, const uint32_t* indices, const uint32_t* heads,
+                              const uint32_t* voxel_ids, uint32_t n, const Vec3f* points, const Sym3f* covariances,
+                              uint64_t* out_keys, Vec3f* means, Sym3f* out_covariances, uint32_t* counts,
+                              CellSlot* slots, uint32_t mask, uint32_t* voxel_count) {
+  const uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
+  if (i >= n) return;
+  if (i == n - 1) *voxel_count = voxel_ids[i] + heads[i];
+  if (!heads[i]) return;
+  const uint64_t key = keys[i];
+  Vec3d sum{0, 0, 0};
+  Sym3d cov{0, 0, 0, 0, 0, 0};
+  uint32_t j = i;
+  do {
+    const uint32_t s = indices[j];
+    sum = sum + cast_v3<double>(points[s]);
+    cov = cov + cast_sym<double>(covariances[s]);
+    ++j;
+  } while (j < n && keys[j] == key);
+  const uint32_t count = j - i;
+  const double w = 1.0 / count;
+  const uint32_t v = voxel_ids[i];
+  out_keys[v] = key;
+  means[v] = cast_v3<float>(w * sum);
+  out_covariances[v] = cast_sym<float>(scaled(cov, w));
+  counts[v] = count;
+  insert_run(slots, mask, key, CellRun{v, count});
+}
+
+}  // namespace
+
+VoxelMapBuffers build_voxel_map(const std::shared_ptr<DeviceContext>& ctx, const Vec3f* points,
+                                const Sym3f* covariances, std::size_t n, float resolution) {
+  const cudaStream_t stream = ctx->stream();
+  VoxelMapBuffers map;
+  map.resolution = resolution;
+  map.keys = DeviceBuffer<uint64_t>(ctx, n, "the voxel map's keys");
+  map.means = DeviceBuffer<Vec3f>(ctx, n, "the voxel map's means");
+  map.covariances = DeviceBuffer<Sym3f>(ctx, n, "the voxel map's covariances");
+  map.counts = DeviceBuffer<uint32_t>(ctx, n, "the voxel map's counts");
+  const uint32_t slots = cell_table_slots(n);
+  map.mask = slots - 1;
+  map.slots = DeviceBuffer<CellSlot>(ctx, slots, "the voxel map's table");
+  map.voxel_count = DeviceBuffer<uint32_t>(ctx, 1, "the voxel map's size");
+  CANYON_CUDA_CHECK(cudaMemsetAsync(map.slots.data(), 0xff, map.slots.bytes(), stream));
+  CANYON_CUDA_CHECK(cudaMemsetAsync(map.voxel_count.data(), 0, sizeof(uint32_t), stream));
+  if (n == 0) return map;
+
+  KeyedIndices pairs{DeviceBuffer<uint64_t>(ctx, n, "the voxel map's sort keys"),
+                     DeviceBuffer<uint32_t>(ctx, n, "the voxel map's sort indices")};
+  voxel_map_keys<<<blocks_for(n), kThreads, 0, stream>>>(points, uint32_t(n), 1.0f / resolution, pairs.keys.data(),
+                                                         pairs.indices.data());
+  CANYON_CUDA_CHECK_LAUNCH("voxel_map_keys");
+  pairs = sort_by_key(ctx, std::move(pairs), n);
+  DeviceBuffer<uint32_t> heads(ctx, n, "the voxel map's run heads");
+  DeviceBuffer<uint32_t> voxel_ids(ctx, n, "the voxel map's voxel ids");
+  mark_runs(ctx, pairs.keys.data(), n, heads.data());
+  exclusive_sum(ctx, heads.data(), voxel_ids.data(), n);
+  reduce_voxels<<<blocks_for(n), kThreads, 0, stream>>>(
+      pairs.keys.data(), pairs.indices.data(), heads.data(), voxel_ids.data(), uint32_t(n), points, covariances,
+      map.keys.data(), map.means.data(), map.covariances.data(), map.counts.data(), map.slots.data(), map.mask,
+      map.voxel_count.data());
+  CANYON_CUDA_CHECK_LAUNCH("reduce_voxels");
+  return map;
+}
+
+}  // namespace canyon::cuda

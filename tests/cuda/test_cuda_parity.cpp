@@ -1,0 +1,278 @@
+// The CUDA backend against the CPU backend on the same inputs, stage by stage: downsampled voxels,
+// neighbour lists, covariances, voxel maps, and H, b and the error at a pose away from the optimum.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
+
+#include "core/math/distance.hpp"
+#include "core/math/gicp_factor.hpp"
+#include "core/math/se3.hpp"
+#include "core/math/voxel_key.hpp"
+#include "cpu/cpu_backend.hpp"
+#include "cpu/cpu_types.hpp"
+#include "cpu/kdtree.hpp"
+#include "tests/cuda/cuda_test_support.hpp"
+
+namespace canyon {
+namespace {
+
+using test::NamedScan;
+
+const DownsampleParams kOdometryDownsample{0.25f, 0.5f, 120.0f};
+
+Eigen::Isometry3d pose_off_optimum() {
+  Vector6d xi;
+  xi << 0.02, -0.015, 0.03, 0.25, -0.2, 0.05;
+  return se3_exp(xi);
+}
+
+TEST(CudaParity, DownsampledVoxelsMatchTheCpu) {
+  CANYON_REQUIRE_GPU();
+  cpu::CpuBackend cpu;
+  cuda::CudaBackend gpu(0, 0);
+  const DownsampleParams cases[] = {kOdometryDownsample, {0.1f, 0.0f, 1e9f}, {1.0f, 2.0f, 40.0f}, {0.0f, 1.0f, 50.0f}};
+  for (const NamedScan& scan : test::parity_scans()) {
+    for (const DownsampleParams& p : cases) {
+      const PointCloud a = cpu.download(*cpu.downsample(*cpu.upload(scan.cloud), p));
+      const PointCloud b = gpu.download(*gpu.downsample(*gpu.upload(scan.cloud), p));
+      // Both lists are in voxel-key order, so equal counts and nearby centroids mean the same voxel set.
+      ASSERT_EQ(a.size(), b.size()) << scan.name << " leaf " << p.leaf;
+      double worst = 0.0;
+      std::size_t identical = 0;
+      for (std::size_t i = 0; i < a.size(); ++i) {
+        const Vec3f d = b.points[i] - a.points[i];
+        worst = std::max({worst, double(std::fabs(d.x)), double(std::fabs(d.y)), double(std::fabs(d.z))});
+        identical += std::memcmp(&a.points[i], &b.points[i], sizeof(Vec3f)) == 0 ? 1 : 0;
+      }
+      EXPECT_LE(worst, 1e-5) << scan.name << " leaf " << p.leaf;
+      std::printf("%-20s leaf %.2f: %6zu points from %6zu, max centroid difference %.2g m, %zu bit-identical\n",
+                  scan.name.c_str(), p.leaf, a.size(), scan.cloud.size(), worst, identical);
+    }
+  }
+}
+
+// The k best by (distance, index), by brute force: the referee when the two backends disagree.
+std::vector<uint32_t> brute_force_knn(const PointCloud& cloud, Vec3f q, int k) {
+  std::vector<std::pair<float, uint32_t>> all;
+  for (uint32_t j = 0; j < cloud.size(); ++j) all.push_back({squared_distance(q, cloud.points[j]), j});
+  std::partial_sort(all.begin(), all.begin() + k, all.end(), [](const auto& a, const auto& b) {
+    return neighbor_before(a.first, a.second, b.first, b.second);
+  });
+  std::vector<uint32_t> out;
+  for (int j = 0; j < k; ++j) out.push_back(all[j].second);
+  return out;
+}
+
+void expect_same_neighbors(cuda::CudaBackend& gpu, const PointCloud& cloud, const BackendCloud& on_gpu, int k,
+                           const std::string& what) {
+  const std::vector<uint32_t> got = gpu.knn(on_gpu, k);
+  ASSERT_EQ(got.size(), cloud.size() * std::size_t(k));
+  const cpu::KdTree tree(cloud.points);
+  std::vector<uint32_t> idx(k);
+  std::vector<float> dist(k);
+  std::size_t mismatches = 0, gpu_right = 0, cpu_right = 0;
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    tree.knn(cloud.points[i], k, idx.data(), dist.data());
+    if (std::equal(idx.begin(), idx.end(), got.begin() + i * k)) continue;
+    ++mismatches;
+    const std::vector<uint32_t> truth = brute_force_knn(cloud, cloud.points[i], k);
+    gpu_right += std::equal(truth.begin(), truth.end(), got.begin() + i * k) ? 1 : 0;
+    cpu_right += truth == idx ? 1 : 0;
+  }
+  EXPECT_EQ(mismatches, 0u) << what << " k " << k << ": brute force sides with the GPU " << gpu_right
+                            << " times and with the CPU " << cpu_right << " times";
+  std::printf("%-34s k %2d: %6zu points, %zu neighbour lists differ\n", what.c_str(), k, cloud.size(), mismatches);
+}
+
+TEST(CudaParity, NeighbourListsMatchTheCpuKdTree) {
+  CANYON_REQUIRE_GPU();
+  cpu::CpuBackend cpu;
+  cuda::CudaBackend gpu(0, 0);
+  for (const NamedScan& scan : test::parity_scans()) {
+    const PointCloud down = cpu.download(*cpu.downsample(*cpu.upload(scan.cloud), kOdometryDownsample));
+    const auto downsampled_on_gpu = gpu.downsample(*gpu.upload(scan.cloud), kOdometryDownsample);
+    const auto uploaded = gpu.upload(down);
+    for (int k : {3, 10, 20, 32}) {
+      expect_same_neighbors(gpu, down, *downsampled_on_gpu, k, scan.name + " (downsampled)");
+    }
+    expect_same_neighbors(gpu, down, *uploaded, 10, scan.name + " (uploaded)");
+  }
+  const PointCloud lattice = test::lattice_with_duplicates();
+  const auto on_gpu = gpu.upload(lattice);
+  for (int k : {3, 10, 27}) expect_same_neighbors(gpu, lattice, *on_gpu, k, "lattice with duplicates");
+}
+
+TEST(CudaParity, CovariancesMatchTheCpu) {
+  CANYON_REQUIRE_GPU();
+  cpu::CpuBackend cpu;
+  cuda::CudaBackend gpu(0, 0);
+  for (const NamedScan& scan : test::parity_scans()) {
+    for (auto mode : {CovarianceRegularization::kPlane, CovarianceRegularization::kMinEigenvalue,
+                      CovarianceRegularization::kNone}) {
+      const CovarianceParams params{10, mode};
+      auto a = cpu.downsample(*cpu.upload(scan.cloud), kOdometryDownsample);
+      auto b = gpu.downsample(*gpu.upload(scan.cloud), kOdometryDownsample);
+      cpu.estimate_covariances(*a, params);
+      gpu.estimate_covariances(*b, params);
+      const PointCloud ca = cpu.download(*a), cb = gpu.download(*b);
+      ASSERT_EQ(ca.covariances.size(), cb.covariances.size());
+      double worst = 0.0;
+      std::size_t identical = 0;
+      for (std::size_t i = 0; i < ca.size(); ++i) {
+        worst = std::max(worst, test::relative_frobenius(cb.covariances[i], ca.covariances[i]));
+        identical += std::memcmp(&ca.covariances[i], &cb.covariances[i], sizeof(Sym3f)) == 0 ? 1 : 0;
+      }
+      EXPECT_LE(worst, 1e-4) << scan.name << " mode " << int(mode);
+      std::printf("%-20s mode %d: %6zu covariances, max relative difference %.2g, %zu bit-identical\n",
+                  scan.name.c_str(), int(mode), ca.size(), worst, identical);
+    }
+  }
+}
+
+TEST(CudaParity, VoxelMapsMatchTheCpu) {
+  CANYON_REQUIRE_GPU();
+  cpu::CpuBackend cpu;
+  cuda::CudaBackend gpu(0, 0);
+  const std::vector<NamedScan> scans = test::parity_scans();
+  std::vector<std::unique_ptr<BackendCloud>> on_cpu, on_gpu;
+  for (const NamedScan& scan : scans) {
+    on_cpu.push_back(cpu.downsample(*cpu.upload(scan.cloud), kOdometryDownsample));
+    on_gpu.push_back(gpu.downsample(*gpu.upload(scan.cloud), kOdometryDownsample));
+    cpu.estimate_covariances(*on_cpu.back(), CovarianceParams{});
+    gpu.estimate_covariances(*on_gpu.back(), CovarianceParams{});
+  }
+  // One part, and two parts moved into one frame (a local map).
+  const Rigidf identity = to_rigidf(Eigen::Isometry3d::Identity());
+  const Rigidf moved = to_rigidf(pose_off_optimum());
+  for (float resolution : {1.0f, 0.5f, 2.0f}) {
+    for (int parts : {1, 2}) {
+      std::vector<TargetPart> pa{{on_cpu[0].get(), identity}}, pb{{on_gpu[0].get(), identity}};
+      if (parts == 2) {
+        pa.push_back({on_cpu[1].get(), moved});
+        pb.push_back({on_gpu[1].get(), moved});
+      }
+      const TargetParams params{TargetKind::kVoxelMap, resolution};
+      const auto ta = cpu.build_target(pa, params);
+      const auto tb = gpu.build_target(pb, params);
+      const cpu::GaussianVoxelMap& a = dynamic_cast<const cpu::CpuVoxelMapTarget&>(*ta).map;
+      const cuda::VoxelMapContents b = gpu.download_voxel_map(*tb);
+      ASSERT_EQ(tb->size(), a.size());
+      ASSERT_EQ(b.keys, a.keys);
+      ASSERT_EQ(b.counts, a.counts);
+      double worst_mean = 0.0, worst_cov = 0.0;
+      for (std::size_t v = 0; v < a.size(); ++v) {
+        const Vec3f d = b.means[v] - a.means[v];
+        worst_mean = std::max({worst_mean, double(std::fabs(d.x)), double(std::fabs(d.y)), double(std::fabs(d.z))});
+        worst_cov = std::max(worst_cov, test::relative_frobenius(b.covariances[v], a.covariances[v]));
+      }
+      EXPECT_LE(worst_mean, 1e-5);
+      EXPECT_LE(worst_cov, 1e-4);
+      std::printf("voxel map %.1f m, %d part(s): %6zu voxels, max mean difference %.2g m, covariance %.2g\n",
+                  resolution, parts, a.size(), worst_mean, worst_cov);
+    }
+  }
+}
+
+// Sum over source points of |b_i|, each point's b from the same core functions the backends call.
+Vector6d sum_abs_b(const TargetKind kind, const BackendTarget& cpu_target, const PointCloud& source,
+                   const Rigidf& T, const CorrespondenceParams& params) {
+  Vector6d sum = Vector6d::Zero();
+  const float max_sq = params.max_distance * params.max_distance;
+  for (std::size_t i = 0; i < source.size(); ++i) {
+    LinearSystem6 one;
+    clear(one);
+    const Vec3f p = source.points[i];
+    if (kind == TargetKind::kVoxelMap) {
+      const cpu::GaussianVoxelMap& map = dynamic_cast<const cpu::CpuVoxelMapTarget&>(cpu_target).map;
+      const NeighborOffsets offsets = make_neighbor_offsets(params.neighbor_voxels);
+      const VoxelCoord c = voxel_coord(apply(T, p), 1.0f / map.resolution);
+      for (int o = 0; o < offsets.count; ++o) {
+        const int64_t v = map.find(voxel_key(c + offsets.offset[o]));
+        if (v >= 0) {
+          accumulate_gicp_factor(T, p, source.covariances[i], map.means[v], map.covariances[v], params.kernel, one);
+        }
+      }
+    } else {
+      const auto& kd = dynamic_cast<const cpu::CpuKdTreeTarget&>(cpu_target);
+      uint32_t j;
+      float d2;
+      if (kd.tree->nearest(apply(T, p), max_sq, j, d2)) {
+        if (params.factor == FactorKind::kGicp) {
+          accumulate_gicp_factor(T, p, source.covariances[i], kd.cloud->points[j], kd.cloud->covariances[j],
+                                 params.kernel, one);
+        } else {
+          accumulate_point_to_point_factor(T, p, kd.cloud->points[j], params.kernel, one);
+        }
+      }
+    }
+    for (int a = 0; a < 6; ++a) sum[a] += std::fabs(one.b[a]);
+  }
+  return sum;
+}
+
+struct LinearizeCase {
+  const char* name;
+  TargetKind target;
+  FactorKind factor;
+  int neighbor_voxels;
+  float huber;
+};
+
+TEST(CudaParity, LinearSystemsMatchTheCpuAwayFromTheOptimum) {
+  CANYON_REQUIRE_GPU();
+  cpu::CpuBackend cpu;
+  cuda::CudaBackend gpu(0, 0);
+  const std::vector<NamedScan> scans = test::parity_scans();
+  const LinearizeCase cases[] = {
+      {"vgicp 1 voxel", TargetKind::kVoxelMap, FactorKind::kGicp, 1, 0.0f},
+      {"vgicp 7 voxels", TargetKind::kVoxelMap, FactorKind::kGicp, 7, 0.0f},
+      {"vgicp 27 voxels", TargetKind::kVoxelMap, FactorKind::kGicp, 27, 0.0f},
+      {"vgicp 7 voxels, huber", TargetKind::kVoxelMap, FactorKind::kGicp, 7, 1.0f},
+      {"gicp", TargetKind::kKdTree, FactorKind::kGicp, 1, 0.0f},
+      {"icp", TargetKind::kKdTree, FactorKind::kPointToPoint, 1, 0.0f},
+  };
+  // Pairs: each synthetic sweep against the other, and the real pair.
+  for (std::size_t t = 0; t + 1 < scans.size(); t += 2) {
+    auto tc = cpu.downsample(*cpu.upload(scans[t].cloud), kOdometryDownsample);
+    auto sc = cpu.downsample(*cpu.upload(scans[t + 1].cloud), kOdometryDownsample);
+    auto tg = gpu.downsample(*gpu.upload(scans[t].cloud), kOdometryDownsample);
+    auto sg = gpu.downsample(*gpu.upload(scans[t + 1].cloud), kOdometryDownsample);
+    for (BackendCloud* c : {tc.get(), sc.get()}) cpu.estimate_covariances(*c, CovarianceParams{});
+    for (BackendCloud* c : {tg.get(), sg.get()}) gpu.estimate_covariances(*c, CovarianceParams{});
+    const PointCloud source = cpu.download(*sc);
+    const Rigidf T = to_rigidf(pose_off_optimum());
+    for (const LinearizeCase& lc : cases) {
+      const TargetParams tp{lc.target, 1.0f};
+      const auto target_cpu = cpu.build_target({{tc.get(), to_rigidf(Eigen::Isometry3d::Identity())}}, tp);
+      const auto target_gpu = gpu.build_target({{tg.get(), to_rigidf(Eigen::Isometry3d::Identity())}}, tp);
+      CorrespondenceParams cp;
+      cp.factor = lc.factor;
+      cp.neighbor_voxels = lc.neighbor_voxels;
+      cp.kernel = RobustKernel{lc.huber};
+      const LinearSystem6 a = cpu.linearize(*target_cpu, *sc, T, cp);
+      const LinearSystem6 b = gpu.linearize(*target_gpu, *sg, T, cp);
+      EXPECT_EQ(a.inliers, b.inliers) << scans[t].name << " " << lc.name;
+      double dh = 0.0, nh = 0.0;
+      for (int i = 0; i < 21; ++i) {
+        dh += (a.H[i] - b.H[i]) * (a.H[i] - b.H[i]);
+        nh += a.H[i] * a.H[i];
+      }
+      const double h_rel = std::sqrt(dh / nh);
+      const Vector6d abs_b = sum_abs_b(lc.target, *target_cpu, source, T, cp);
+      double b_rel = 0.0;
+      for (int i = 0; i < 6; ++i) b_rel = std::max(b_rel, std::fabs(a.b[i] - b.b[i]) / abs_b[i]);
+      const double e_rel = std::fabs(a.error - b.error) / std::fabs(a.error);
+      EXPECT_LE(h_rel, 1e-4) << scans[t].name << " " << lc.name;
+      EXPECT_LE(b_rel, 1e-4) << scans[t].name << " " << lc.name;
+      EXPECT_LE(e_rel, 1e-4) << scans[t].name << " " << lc.name;
+      EXPECT_GT(a.inliers, 100u);
+      std::printf("%-20s %-22s: %6u inliers, H %.2g, b %.2g of sum |b_i|, error %.2g\n", scans[t].name.c_str(),
+                  lc.name, a.inliers, h_rel, b_rel, e_rel);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace canyon
