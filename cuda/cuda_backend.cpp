@@ -2,6 +2,8 @@
 
 #include <cuda_runtime.h>
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "core/types/error.hpp"
@@ -49,7 +51,7 @@ const std::shared_ptr<const NeighborGrid>& cloud_grid(const std::shared_ptr<Devi
                                                       const CudaCloud& cloud) {
   if (!cloud.grid) {
     cloud.grid = std::make_shared<const NeighborGrid>(build_neighbor_grid(
-        ctx, cloud.data->points.data(), cloud.data->count, neighbor_cell_for_leaf(cloud.leaf)));
+        ctx, cloud.data->points.data(), cloud.data->count, neighbor_cell_for_leaf(cloud.leaf), cloud.radius));
   }
   return cloud.grid;
 }
@@ -57,6 +59,17 @@ const std::shared_ptr<const NeighborGrid>& cloud_grid(const std::shared_ptr<Devi
 DeviceBuffer<uint32_t> cloud_knn(const std::shared_ptr<DeviceContext>& ctx, const CudaCloud& cloud, int k) {
   check_neighbor_count(k, cloud.size());
   return knn_indices(ctx, *cloud_grid(ctx, cloud), cloud.data->points.data(), cloud.size(), k);
+}
+
+// A bound on |T p| for every p with |p| <= radius: the largest row norm of R times the radius, plus |t|.
+float moved_radius(const Rigidf& T, float radius) {
+  double row = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    row = std::max(row, std::sqrt(double(T.R.m[3 * i]) * T.R.m[3 * i] + double(T.R.m[3 * i + 1]) * T.R.m[3 * i + 1] +
+                                  double(T.R.m[3 * i + 2]) * T.R.m[3 * i + 2]));
+  }
+  const double t = std::sqrt(double(T.t.x) * T.t.x + double(T.t.y) * T.t.y + double(T.t.z) * T.t.z);
+  return float(row * radius + t);
 }
 
 bool is_identity(const Rigidf& T) {
@@ -169,6 +182,7 @@ std::unique_ptr<BackendCloud> CudaBackend::downsample(const BackendCloud& c, con
   out->data->points = std::move(d.points);
   out->data->count = d.count;
   out->leaf = params.leaf > 0.0f ? params.leaf : 0.0f;
+  out->radius = std::min(cloud.radius, params.max_range);
   return out;
 }
 
@@ -190,11 +204,13 @@ std::unique_ptr<BackendTarget> CudaBackend::build_target(const std::vector<Targe
   StageScope stage(*ctx_, "build_target");
   bool covariances = true;
   float leaf = parts.empty() ? 0.0f : std::numeric_limits<float>::infinity();
+  float radius = 0.0f;
   std::vector<DevicePart> device_parts;
   for (const auto& part : parts) {
     const CudaCloud& cloud = as_cuda(*part.cloud, ctx_.get());
     covariances = covariances && cloud.has_covariances();
     leaf = cloud.leaf > 0.0f ? std::min(leaf, cloud.leaf) : 0.0f;
+    radius = std::max(radius, moved_radius(part.T_target_part, cloud.radius));
     const CloudData& d = *cloud.data;
     device_parts.push_back({d.points.data(), d.covariances.data(), d.count, part.T_target_part});
   }
@@ -202,7 +218,7 @@ std::unique_ptr<BackendTarget> CudaBackend::build_target(const std::vector<Targe
     if (!covariances) throw BackendError("cuda backend: a voxel map needs clouds with covariances");
     const MergedCloud merged = merge_parts(ctx_, device_parts, true);
     auto out = std::make_unique<CudaVoxelMapTarget>(ctx_);
-    out->map = build_voxel_map(ctx_, merged.points.data(), merged.covariances.data(), merged.size,
+    out->map = build_voxel_map(ctx_, merged.points.data(), merged.covariances.data(), merged.size, radius,
                                params.voxel_resolution);
     return out;
   }
@@ -218,7 +234,7 @@ std::unique_ptr<BackendTarget> CudaBackend::build_target(const std::vector<Targe
   data->count = merged.size;
   data->with_covariances = covariances;
   auto grid = std::make_shared<const NeighborGrid>(
-      build_neighbor_grid(ctx_, data->points.data(), data->count, neighbor_cell_for_leaf(leaf)));
+      build_neighbor_grid(ctx_, data->points.data(), data->count, neighbor_cell_for_leaf(leaf), radius));
   return std::make_unique<CudaKdTreeTarget>(ctx_, std::move(data), std::move(grid));
 }
 

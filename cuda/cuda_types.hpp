@@ -1,6 +1,8 @@
 #pragma once
 // What the CUDA backend keeps behind the BackendCloud / BackendTarget handles. Each holds the context of
 // the backend that made it, which checks that clouds are not mixed between backends.
+#include <math.h>
+
 #include <memory>
 
 #include "core/backend/backend.hpp"
@@ -27,6 +29,7 @@ class CudaCloud final : public BackendCloud {
   std::shared_ptr<DeviceContext> ctx;
   std::shared_ptr<CloudData> data;
   float leaf = 0.0f;  // the leaf it was downsampled with (0: not downsampled); sizes its neighbour grid
+  float radius = INFINITY;  // every point lies within this distance of the origin (the range filter's bound)
   // The grid of its neighbour searches, built on first use (a cache, hence mutable) and shared with a
   // scan-to-scan k-d tree target.
   mutable std::shared_ptr<const NeighborGrid> grid;

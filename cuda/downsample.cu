@@ -14,11 +14,11 @@ __device__ bool in_range(Vec3f p, float min_sq, float max_sq) {
 }
 
 __global__ void range_filter_keys(const Vec3f* points, uint32_t n, float min_sq, float max_sq, float inv_leaf,
-                                  uint64_t* keys, uint32_t* indices) {
+                                  SortKeys sort_keys, uint64_t* keys, uint32_t* indices) {
   const uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
   if (i >= n) return;
   const Vec3f p = points[i];
-  keys[i] = in_range(p, min_sq, max_sq) ? voxel_key(p, inv_leaf) : kInvalidVoxelKey;
+  keys[i] = in_range(p, min_sq, max_sq) ? sort_keys(voxel_coord(p, inv_leaf)) : kInvalidVoxelKey;
   indices[i] = i;
 }
 
@@ -79,10 +79,12 @@ DownsampledPoints downsample(const std::shared_ptr<DeviceContext>& ctx, const Ve
   } else {
     KeyedIndices pairs{DeviceBuffer<uint64_t>(ctx, n, "the voxel keys"),
                        DeviceBuffer<uint32_t>(ctx, n, "the voxel sort's indices")};
-    range_filter_keys<<<blocks_for(n), kThreads, 0, stream>>>(points, count, min_sq, max_sq, 1.0f / params.leaf,
+    const float inv_leaf = 1.0f / params.leaf;
+    const SortKeys sort_keys = sort_keys_for(params.max_range, inv_leaf);
+    range_filter_keys<<<blocks_for(n), kThreads, 0, stream>>>(points, count, min_sq, max_sq, inv_leaf, sort_keys,
                                                               pairs.keys.data(), pairs.indices.data());
     CANYON_CUDA_CHECK_LAUNCH("range_filter_keys");
-    pairs = sort_by_key(ctx, std::move(pairs), n);
+    pairs = sort_by_key(ctx, std::move(pairs), n, sort_keys.end_bit());
     mark_runs(ctx, pairs.keys.data(), n, flags.data());
     exclusive_sum(ctx, flags.data(), slots.data(), n);
     voxel_centroids<<<blocks_for(n), kThreads, 0, stream>>>(pairs.keys.data(), pairs.indices.data(), flags.data(),

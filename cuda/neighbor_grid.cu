@@ -60,16 +60,16 @@ __global__ void __launch_bounds__(kBoundsThreads) grid_bounds(const Vec3f* point
   out->hi = voxel_coord(Vec3f{hi[0], hi[1], hi[2]}, inv);
 }
 
-__global__ void grid_keys(const Vec3f* points, uint32_t n, const GridParams* params, uint64_t* keys,
-                          uint32_t* indices) {
+__global__ void grid_keys(const Vec3f* points, uint32_t n, const GridParams* params, SortKeys sort_keys,
+                          uint64_t* keys, uint32_t* indices) {
   const uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
   if (i >= n) return;
-  keys[i] = voxel_key(points[i], params->inv_cell);
+  keys[i] = sort_keys(voxel_coord(points[i], params->inv_cell));
   indices[i] = i;
 }
 
 __global__ void grid_fill(const uint64_t* keys, const uint32_t* indices, uint32_t n, const Vec3f* points,
-                          GridPoint* out, CellSlot* slots, uint32_t mask) {
+                          const GridParams* params, GridPoint* out, CellSlot* slots, uint32_t mask) {
   const uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
   if (i >= n) return;
   const uint32_t src = indices[i];
@@ -79,13 +79,13 @@ __global__ void grid_fill(const uint64_t* keys, const uint32_t* indices, uint32_
   if (i > 0 && keys[i - 1] == key) return;
   uint32_t end = i + 1;
   while (end < n && keys[end] == key) ++end;
-  insert_run(slots, mask, key, CellRun{i, end - i});
+  insert_run(slots, mask, voxel_key(p, params->inv_cell), CellRun{i, end - i});
 }
 
 }  // namespace
 
 NeighborGrid build_neighbor_grid(const std::shared_ptr<DeviceContext>& ctx, const Vec3f* points, std::size_t n,
-                                 float cell) {
+                                 float cell, float radius) {
   NeighborGrid g;
   const cudaStream_t stream = ctx->stream();
   const uint32_t count = uint32_t(n);
@@ -102,12 +102,14 @@ NeighborGrid build_neighbor_grid(const std::shared_ptr<DeviceContext>& ctx, cons
 
   KeyedIndices pairs{DeviceBuffer<uint64_t>(ctx, n, "the neighbour grid's keys"),
                      DeviceBuffer<uint32_t>(ctx, n, "the neighbour grid's indices")};
-  grid_keys<<<blocks_for(n), kThreads, 0, stream>>>(points, count, g.params.data(), pairs.keys.data(),
+  // A cell edge derived on the device is not known here: then the keys are voxel_key itself.
+  const SortKeys sort_keys = cell > 0.0f ? sort_keys_for(radius, 1.0f / cell) : SortKeys{};
+  grid_keys<<<blocks_for(n), kThreads, 0, stream>>>(points, count, g.params.data(), sort_keys, pairs.keys.data(),
                                                     pairs.indices.data());
   CANYON_CUDA_CHECK_LAUNCH("grid_keys");
-  pairs = sort_by_key(ctx, std::move(pairs), n);
+  pairs = sort_by_key(ctx, std::move(pairs), n, sort_keys.end_bit());
   grid_fill<<<blocks_for(n), kThreads, 0, stream>>>(pairs.keys.data(), pairs.indices.data(), count, points,
-                                                    g.points.data(), g.slots.data(), g.mask);
+                                                    g.params.data(), g.points.data(), g.slots.data(), g.mask);
   CANYON_CUDA_CHECK_LAUNCH("grid_fill");
   return g;
 }

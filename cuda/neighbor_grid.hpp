@@ -33,9 +33,10 @@ inline GridArgs grid_args(const NeighborGrid& g) {
 }
 
 // Cells of edge `cell` when cell > 0; otherwise an edge derived on the device from the cloud's extent and
-// point count (about eight points a cell were they spread through the bounding box).
+// point count (about eight points a cell were they spread through the bounding box). `radius` bounds |p|
+// of every point (INFINITY: unknown).
 NeighborGrid build_neighbor_grid(const std::shared_ptr<DeviceContext>& ctx, const Vec3f* points, std::size_t n,
-                                 float cell);
+                                 float cell, float radius);
 
 // The cell edge used for a cloud downsampled with `leaf` (0: unknown): four leaves keep the 10 nearest
 // neighbours of most points of a 0.25 m LiDAR cloud within the 27 cells around them.

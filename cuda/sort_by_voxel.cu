@@ -1,9 +1,9 @@
 #include "cuda/sort_by_voxel.hpp"
 
+#include <cmath>
 #include <cub/device/device_radix_sort.cuh>
 #include <cub/device/device_scan.cuh>
 
-#include "core/math/voxel_key.hpp"
 #include "cuda/check.hpp"
 #include "cuda/launch.hpp"
 
@@ -19,17 +19,31 @@ __global__ void mark_runs_kernel(const uint64_t* keys, uint32_t n, uint32_t* fla
 
 }  // namespace
 
-KeyedIndices sort_by_key(const std::shared_ptr<DeviceContext>& ctx, KeyedIndices pairs, std::size_t n) {
+SortKeys sort_keys_for(float radius, float inv_cell) {
+  SortKeys keys;
+  const double cells = double(radius) * double(inv_cell);
+  // Two cells of margin absorb the rounding of coordinates and of the product inside voxel_coord.
+  if (!(cells < 1e6)) return keys;
+  const int32_t reach = int32_t(std::ceil(cells)) + 2;
+  int bits = 1;
+  while ((int64_t(1) << bits) < 2 * int64_t(reach) + 1) ++bits;
+  if (3 * bits + 1 > 32) return keys;
+  keys.bits = bits;
+  keys.offset = reach;
+  return keys;
+}
+
+KeyedIndices sort_by_key(const std::shared_ptr<DeviceContext>& ctx, KeyedIndices pairs, std::size_t n, int end_bit) {
   if (n < 2) return pairs;
   DeviceBuffer<uint64_t> keys_alt(ctx, n, "the voxel sort's keys");
   DeviceBuffer<uint32_t> indices_alt(ctx, n, "the voxel sort's indices");
   cub::DoubleBuffer<uint64_t> keys(pairs.keys.data(), keys_alt.data());
   cub::DoubleBuffer<uint32_t> values(pairs.indices.data(), indices_alt.data());
   std::size_t temp_bytes = 0;
-  CANYON_CUDA_CHECK(cub::DeviceRadixSort::SortPairs(nullptr, temp_bytes, keys, values, int(n), 0, 64, ctx->stream()));
+  CANYON_CUDA_CHECK(cub::DeviceRadixSort::SortPairs(nullptr, temp_bytes, keys, values, int(n), 0, end_bit, ctx->stream()));
   DeviceBuffer<unsigned char> temp(ctx, temp_bytes, "the voxel sort's scratch");
   CANYON_CUDA_CHECK(
-      cub::DeviceRadixSort::SortPairs(temp.data(), temp_bytes, keys, values, int(n), 0, 64, ctx->stream()));
+      cub::DeviceRadixSort::SortPairs(temp.data(), temp_bytes, keys, values, int(n), 0, end_bit, ctx->stream()));
   KeyedIndices out;
   out.keys = keys.Current() == pairs.keys.data() ? std::move(pairs.keys) : std::move(keys_alt);
   out.indices = values.Current() == pairs.indices.data() ? std::move(pairs.indices) : std::move(indices_alt);

@@ -8,19 +8,19 @@
 namespace canyon::cuda {
 namespace {
 
-__global__ void voxel_map_keys(const Vec3f* points, uint32_t n, float inv_resolution, uint64_t* keys,
-                               uint32_t* indices) {
+__global__ void voxel_map_keys(const Vec3f* points, uint32_t n, float inv_resolution, SortKeys sort_keys,
+                               uint64_t* keys, uint32_t* indices) {
   const uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
   if (i >= n) return;
-  keys[i] = voxel_key(points[i], inv_resolution);
+  keys[i] = sort_keys(voxel_coord(points[i], inv_resolution));
   indices[i] = i;
 }
 
 // One thread per voxel, at the first entry of its run (runs are in point order).
 __global__ void reduce_voxels(const uint64_t* keys, const uint32_t* indices, const uint32_t* heads,
                               const uint32_t* voxel_ids, uint32_t n, const Vec3f* points, const Sym3f* covariances,
-                              uint64_t* out_keys, Vec3f* means, Sym3f* out_covariances, uint32_t* counts,
-                              CellSlot* slots, uint32_t mask, uint32_t* voxel_count) {
+                              float inv_resolution, uint64_t* out_keys, Vec3f* means, Sym3f* out_covariances,
+                              uint32_t* counts, CellSlot* slots, uint32_t mask, uint32_t* voxel_count) {
   const uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
   if (i >= n) return;
   if (i == n - 1) *voxel_count = voxel_ids[i] + heads[i];
@@ -38,17 +38,18 @@ __global__ void reduce_voxels(const uint64_t* keys, const uint32_t* indices, con
   const uint32_t count = j - i;
   const double w = 1.0 / count;
   const uint32_t v = voxel_ids[i];
-  out_keys[v] = key;
+  const uint64_t voxel = voxel_key(points[indices[i]], inv_resolution);
+  out_keys[v] = voxel;
   means[v] = cast_v3<float>(w * sum);
   out_covariances[v] = cast_sym<float>(scaled(cov, w));
   counts[v] = count;
-  insert_run(slots, mask, key, CellRun{v, count});
+  insert_run(slots, mask, voxel, CellRun{v, count});
 }
 
 }  // namespace
 
 VoxelMapBuffers build_voxel_map(const std::shared_ptr<DeviceContext>& ctx, const Vec3f* points,
-                                const Sym3f* covariances, std::size_t n, float resolution) {
+                                const Sym3f* covariances, std::size_t n, float radius, float resolution) {
   const cudaStream_t stream = ctx->stream();
   VoxelMapBuffers map;
   map.resolution = resolution;
@@ -66,17 +67,19 @@ VoxelMapBuffers build_voxel_map(const std::shared_ptr<DeviceContext>& ctx, const
 
   KeyedIndices pairs{DeviceBuffer<uint64_t>(ctx, n, "the voxel map's sort keys"),
                      DeviceBuffer<uint32_t>(ctx, n, "the voxel map's sort indices")};
-  voxel_map_keys<<<blocks_for(n), kThreads, 0, stream>>>(points, uint32_t(n), 1.0f / resolution, pairs.keys.data(),
-                                                         pairs.indices.data());
+  const float inv_resolution = 1.0f / resolution;
+  const SortKeys sort_keys = sort_keys_for(radius, inv_resolution);
+  voxel_map_keys<<<blocks_for(n), kThreads, 0, stream>>>(points, uint32_t(n), inv_resolution, sort_keys,
+                                                         pairs.keys.data(), pairs.indices.data());
   CANYON_CUDA_CHECK_LAUNCH("voxel_map_keys");
-  pairs = sort_by_key(ctx, std::move(pairs), n);
+  pairs = sort_by_key(ctx, std::move(pairs), n, sort_keys.end_bit());
   DeviceBuffer<uint32_t> heads(ctx, n, "the voxel map's run heads");
   DeviceBuffer<uint32_t> voxel_ids(ctx, n, "the voxel map's voxel ids");
   mark_runs(ctx, pairs.keys.data(), n, heads.data());
   exclusive_sum(ctx, heads.data(), voxel_ids.data(), n);
   reduce_voxels<<<blocks_for(n), kThreads, 0, stream>>>(
       pairs.keys.data(), pairs.indices.data(), heads.data(), voxel_ids.data(), uint32_t(n), points, covariances,
-      map.keys.data(), map.means.data(), map.covariances.data(), map.counts.data(), map.slots.data(), map.mask,
+      inv_resolution, map.keys.data(), map.means.data(), map.covariances.data(), map.counts.data(), map.slots.data(), map.mask,
       map.voxel_count.data());
   CANYON_CUDA_CHECK_LAUNCH("reduce_voxels");
   return map;

@@ -22,8 +22,9 @@ struct VoxelMapBuffers {
   DeviceBuffer<uint32_t> voxel_count;  // one element, written on the device
 };
 
-// `covariances` holds one per point. Nothing waits for the device here.
+// `covariances` holds one per point; `radius` bounds |p| of every point (INFINITY: unknown). Nothing waits
+// for the device here.
 VoxelMapBuffers build_voxel_map(const std::shared_ptr<DeviceContext>& ctx, const Vec3f* points,
-                                const Sym3f* covariances, std::size_t n, float resolution);
+                                const Sym3f* covariances, std::size_t n, float radius, float resolution);
 
 }  // namespace canyon::cuda

@@ -18,7 +18,7 @@ nvidia-smi --query-gpu=name,memory.total,driver_version,clocks.sm,clocks.max.sm 
 nproc | sed 's/^/host cores: /' | tee -a "$out/device.txt"
 
 if [[ "$what" == tests || "$what" == all ]]; then
-  for t in test_cuda_grid_search test_cuda_backend; do
+  for t in test_cuda_host test_cuda_backend; do
     timeout 300 "$bin/$t" 2>&1 | tee "$out/$t.log" | grep -vE '^\[ *(RUN|OK) *\]' || status=1
   done
   for t in test_real_pair test_synthetic_registration; do
@@ -27,8 +27,12 @@ if [[ "$what" == tests || "$what" == all ]]; then
   done
 fi
 if [[ "$what" == bench || "$what" == all ]]; then
-  timeout 240 "$bin/bench_cuda" "$CANYON_DATA" --frames "$frames" --out "$out/bench.md" 2>&1 | tee "$out/bench.log" ||
-    status=1
+  timeout 240 "$bin/bench_cuda" "$CANYON_DATA" --frames "$frames" --out "$out/bench.md" || status=1
+  # An earlier build carried beside it (bench_cuda_v1) is timed on the same card for comparison.
+  if [[ -x "$bin/bench_cuda_v1" ]]; then
+    timeout 120 "$bin/bench_cuda_v1" "$CANYON_DATA" --frames 100 --cpu-frames 3 --out "$out/bench_v1.md" >/dev/null ||
+      status=1
+  fi
 fi
 if [[ "$what" == sanitize || "$what" == all ]]; then
   # Out-of-bounds and uninitialised device accesses, on the synthetic clouds only (the sanitizer is slow).
