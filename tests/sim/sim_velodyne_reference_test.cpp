@@ -148,8 +148,6 @@ TEST(VelodyneReference, PointsPerSweepAreThoseOfRealScans) {
                 report.dropped_nonfinite, report.dropped_zero);
     real_mean += 0.5 * double(real.size());
   }
-  // The default drive (canyon) and the viaduct's are as full as the real campus scans; open streets and
-  // the corridor lose more beams to the sky.
   for (const Preset preset : {Preset::kCanyon, Preset::kViaduct, Preset::kOpen, Preset::kCorridor}) {
     SimulationOptions options;
     options.preset = preset;
@@ -159,9 +157,7 @@ TEST(VelodyneReference, PointsPerSweepAreThoseOfRealScans) {
     const std::size_t points = simulation.simulate_frame(0).cloud.size();
     std::printf("simulated HDL-32E, %s preset: %zu points per sweep (real mean %.0f)\n", preset_name(preset).c_str(),
                 points, real_mean);
-    if (preset == Preset::kCanyon || preset == Preset::kViaduct) {
-      EXPECT_NEAR(double(points), real_mean, 0.2 * real_mean) << preset_name(preset);
-    }
+    EXPECT_NEAR(double(points), real_mean, 0.2 * real_mean) << preset_name(preset);
   }
 }
 

@@ -13,5 +13,6 @@ Command add_odometry_command(CLI::App& app);
 Command add_register_command(CLI::App& app);
 Command add_eval_command(CLI::App& app);
 Command add_simulate_command(CLI::App& app);
+Command add_bench_command(CLI::App& app);
 
 }  // namespace canyon::cli

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   add(canyon::cli::add_register_command);
   add(canyon::cli::add_eval_command);
   add(canyon::cli::add_simulate_command);
+  add(canyon::cli::add_bench_command);
 
   try {
     app.parse(argc, argv);

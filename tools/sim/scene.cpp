@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "tools/sim/materials.hpp"
+
 namespace canyon::sim {
 namespace {
 
@@ -29,15 +31,15 @@ BodyShape car_shape(float reflectivity) {
                  PointLabel::kCar, reflectivity});
 }
 
-BodyShape bus_shape() { return finish({{part(-6.0f, 6.0f, 1.275f, 0.35f, 3.2f)}, PointLabel::kBus, 0.3f}); }
+BodyShape bus_shape() { return finish({{part(-6.0f, 6.0f, 1.275f, 0.35f, 3.2f)}, PointLabel::kBus, material::kBus}); }
 
 BodyShape truck_shape() {
   return finish({{part(2.45f, 4.75f, 1.25f, 0.5f, 3.0f), part(-4.75f, 2.25f, 1.25f, 0.9f, 3.9f)},
-                 PointLabel::kTruck, 0.35f});
+                 PointLabel::kTruck, material::kTruck});
 }
 
 BodyShape pedestrian_shape() {
-  return finish({{part(-0.25f, 0.25f, 0.3f, 0.0f, 1.75f)}, PointLabel::kPedestrian, 0.2f});
+  return finish({{part(-0.25f, 0.25f, 0.3f, 0.0f, 1.75f)}, PointLabel::kPedestrian, material::kClothing});
 }
 
 StaticMesh& StaticScene::mesh(PointLabel label) {

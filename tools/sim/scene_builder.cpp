@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "tools/sim/counter_rng.hpp"
+#include "tools/sim/materials.hpp"
 #include "tools/sim/mesh_builder.hpp"
 
 namespace canyon::sim {
@@ -11,8 +12,6 @@ namespace {
 
 constexpr double kGroundCell = 4.0;
 constexpr double kTile = 40.0;
-constexpr float kAsphalt = 0.06f;
-constexpr float kPavement = 0.10f;
 
 bool visible(const CityRequest& r, double x0, double y0, double x1, double y1) {
   return r.drive->distance_to_rect(x0, y0, x1, y1, kVisibleRadius) < kVisibleRadius;
@@ -27,7 +26,7 @@ void add_road_surface(StaticScene& scene, const CityRequest& r) {
   StaticMesh& mesh = scene.mesh(PointLabel::kGround);
   for (double y = std::floor(b[1] / kTile) * kTile; y < b[3]; y += kTile) {
     for (double x = std::floor(b[0] / kTile) * kTile; x < b[2]; x += kTile) {
-      if (visible(r, x, y, x + kTile, y + kTile)) add_ground_patch(mesh, r.ground, x, y, x + kTile, y + kTile, 0.0, kAsphalt);
+      if (visible(r, x, y, x + kTile, y + kTile)) add_ground_patch(mesh, r.ground, x, y, x + kTile, y + kTile, 0.0, material::kAsphalt);
     }
   }
 }
@@ -40,7 +39,7 @@ void add_building(StaticScene& scene, const CityRequest& r, double x0, double y0
   // Heights are log-uniform: many low buildings, a few tall ones.
   const double height =
       p.building_height_min * std::pow(p.building_height_max / p.building_height_min, rng.uniform());
-  const float facade = float(rng.uniform(0.05, 0.25));
+  const float facade = float(rng.uniform(material::kFacadeDarkest, material::kFacadeBrightest));
   StaticMesh& mesh = scene.mesh(PointLabel::kBuilding);
   if (rng.chance(p.tower_chance) && height > 25.0) {
     // A tower set back on a podium.
@@ -99,8 +98,9 @@ void add_park_trees(StaticScene& scene, const CityRequest& r, const Block& k, Ra
       const double crown = rng.uniform(2.0, 4.0), trunk = rng.uniform(2.0, 3.5);
       if (!rng.chance(0.6) || blocked(r, px - crown, py - crown, px + crown, py + crown)) continue;
       const double z = r.ground.height(px, py) + r.preset->kerb_height;
-      add_prism(mesh, px, py, z - 0.3, z + trunk, rng.uniform(0.15, 0.3), 6, 0.25f);
-      add_ellipsoid(mesh, {px, py, z + trunk + 0.8 * crown}, {crown, crown, 0.9 * crown}, float(rng.uniform(0.15, 0.35)));
+      add_prism(mesh, px, py, z - 0.3, z + trunk, rng.uniform(0.15, 0.3), 6, material::kBark);
+      add_ellipsoid(mesh, {px, py, z + trunk + 0.8 * crown}, {crown, crown, 0.9 * crown},
+                    float(rng.uniform(material::kFoliageDarkest, material::kFoliageBrightest)));
     }
   }
 }
@@ -113,7 +113,7 @@ void add_corridor_walls(StaticScene& scene, const CityRequest& r, const Block& k
   const double y0 = south_of_street ? k.y1 - p.sidewalk_width - depth : k.y0 + p.sidewalk_width;
   const double y1 = y0 + depth;
   const double top = p.kerb_height + p.corridor_wall_height;
-  add_box(scene.mesh(PointLabel::kBuilding), {k.x0, y0, -0.5}, {k.x1, y1, top}, 0.12f);
+  add_box(scene.mesh(PointLabel::kBuilding), {k.x0, y0, -0.5}, {k.x1, y1, top}, material::kConcrete);
   scene.buildings.push_back({k.x0, y0, k.x1, y1, top});
 }
 
@@ -132,8 +132,8 @@ StaticScene build_city(const CityRequest& r) {
     Random rng(hash_key({r.key, 0xb10c, uint64_t(block.i), uint64_t(block.j)}));
     if (!blocked(r, block.x0, block.y0, block.x1, block.y1)) {
       StaticMesh& ground = scene.mesh(PointLabel::kGround);
-      add_ground_patch(ground, r.ground, block.x0, block.y0, block.x1, block.y1, r.preset->kerb_height, kPavement);
-      add_ground_skirt(ground, r.ground, block.x0, block.y0, block.x1, block.y1, r.preset->kerb_height, kPavement);
+      add_ground_patch(ground, r.ground, block.x0, block.y0, block.x1, block.y1, r.preset->kerb_height, material::kPavement);
+      add_ground_skirt(ground, r.ground, block.x0, block.y0, block.x1, block.y1, r.preset->kerb_height, material::kPavement);
     }
     if (r.preset->corridor) {
       add_corridor_walls(scene, r, block);

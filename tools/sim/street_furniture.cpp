@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "tools/sim/counter_rng.hpp"
+#include "tools/sim/materials.hpp"
 #include "tools/sim/mesh_builder.hpp"
 #include "tools/sim/scene_builder.hpp"
 
@@ -10,7 +11,6 @@ namespace canyon::sim {
 namespace {
 
 constexpr double kCornerClearance = 5.0;  // keep the junction corners free
-constexpr float kMetal = 0.3f;
 
 // One kerb of a block: a point on it at distance u along it, and the direction into the street.
 struct Kerb {
@@ -37,32 +37,33 @@ void add_tree(StaticScene& scene, const CityRequest& r, const Eigen::Vector2d& p
   const double crown = rng.uniform(1.8, 3.2), trunk = rng.uniform(2.2, 3.5);
   const double z = r.ground.height(p.x(), p.y()) + r.preset->kerb_height;
   StaticMesh& mesh = scene.mesh(PointLabel::kVegetation);
-  add_prism(mesh, p.x(), p.y(), z - 0.3, z + trunk, rng.uniform(0.12, 0.25), 6, 0.25f);
-  add_ellipsoid(mesh, {p.x(), p.y(), z + trunk + 0.8 * crown}, {crown, crown, 0.85 * crown}, float(rng.uniform(0.15, 0.35)));
+  add_prism(mesh, p.x(), p.y(), z - 0.3, z + trunk, rng.uniform(0.12, 0.25), 6, material::kBark);
+  add_ellipsoid(mesh, {p.x(), p.y(), z + trunk + 0.8 * crown}, {crown, crown, 0.85 * crown},
+                float(rng.uniform(material::kFoliageDarkest, material::kFoliageBrightest)));
 }
 
 void add_street_light(StaticScene& scene, const CityRequest& r, const Kerb& kerb, const Eigen::Vector2d& p) {
   const double z = r.ground.height(p.x(), p.y()) + r.preset->kerb_height;
   const double top = z + 8.0;
   StaticMesh& mesh = scene.mesh(PointLabel::kPole);
-  add_prism(mesh, p.x(), p.y(), z - 0.3, top, 0.1, 8, kMetal);
+  add_prism(mesh, p.x(), p.y(), z - 0.3, top, 0.1, 8, material::kMetal);
   // The arm reaches 1.5 m over the road.
   const Eigen::Vector2d tip = p + 1.5 * kerb.outward;
   const Eigen::Vector2d lo = p.cwiseMin(tip) - Eigen::Vector2d(0.08, 0.08), hi = p.cwiseMax(tip) + Eigen::Vector2d(0.08, 0.08);
-  add_box(mesh, {lo.x(), lo.y(), top - 0.25}, {hi.x(), hi.y(), top}, kMetal);
+  add_box(mesh, {lo.x(), lo.y(), top - 0.25}, {hi.x(), hi.y(), top}, material::kMetal);
 }
 
 void add_traffic_light(StaticScene& scene, const CityRequest& r, const Eigen::Vector2d& p) {
   const double z = r.ground.height(p.x(), p.y()) + r.preset->kerb_height;
   StaticMesh& mesh = scene.mesh(PointLabel::kPole);
-  add_prism(mesh, p.x(), p.y(), z - 0.3, z + 4.5, 0.12, 8, kMetal);
-  add_box(mesh, {p.x() - 0.2, p.y() - 0.2, z + 4.5}, {p.x() + 0.2, p.y() + 0.2, z + 5.5}, 0.5f);
+  add_prism(mesh, p.x(), p.y(), z - 0.3, z + 4.5, 0.12, 8, material::kMetal);
+  add_box(mesh, {p.x() - 0.2, p.y() - 0.2, z + 4.5}, {p.x() + 0.2, p.y() + 0.2, z + 5.5}, material::kSignalHead);
 }
 
 void add_parked_car(StaticScene& scene, const CityRequest& r, const Kerb& kerb, double u, Random& rng) {
   const double lateral = 0.5 * r.grid->parking_width;
   const Eigen::Vector2d c = kerb.at(u, -lateral);
-  const float paint = float(rng.uniform(0.05, 0.5));
+  const float paint = float(rng.uniform(material::kPaintDarkest, material::kPaintBrightest));
   const bool along_x = kerb.along.x() != 0.0;
   const double z = r.ground.lowest_under(c.x() - 2.25, c.y() - 2.25, c.x() + 2.25, c.y() + 2.25);
   const auto part = [&](double half_length, double half_width, double z0, double z1, double shift) {

@@ -127,13 +127,15 @@ void SweepSimulator::fire_sequence(int q, uint64_t frame, double stamp, const Ei
     out.valid = false;
     const SurfaceHit& hit = hits[l];
     if (!hit.hit) continue;  // sky, or nothing within range
-    const double apparent = hit.reflectivity * std::abs(hit.normal.dot(rays[l].direction));
-    if (hit.range > sensor_.detection_range(apparent)) continue;
+    // Rough surfaces send far more light back at grazing incidence than Lambert's cosine says: whether a
+    // return is detected goes with the fourth root of the cosine, the intensity reported with the cosine.
+    const double cosine = std::abs(hit.normal.dot(rays[l].direction));
+    if (hit.range > sensor_.detection_range(hit.reflectivity * std::sqrt(std::sqrt(cosine)))) continue;
     const uint64_t key = hash_key({seed_, 0x5e1509, frame, uint64_t(q), uint64_t(l)});
     const double range = hit.range + sensor_.range_noise_sigma_m * truncated_normal(key, kNoiseTruncation);
     if (range < sensor_.min_range_m || range > sensor_.max_range_m) continue;
     const Eigen::Vector3f p = float(range) * directions_[std::size_t(q) * lasers + l];
-    const double energy = 255.0 * apparent * (1.0 + kIntensityNoise * standard_normal(mix64(key ^ 0x1e)));
+    const double energy = 255.0 * hit.reflectivity * cosine * (1.0 + kIntensityNoise * standard_normal(mix64(key ^ 0x1e)));
     out.point = {p.x(), p.y(), p.z()};
     out.intensity = float(std::clamp(std::round(energy), 0.0, 255.0));
     out.label = uint8_t(hit.label);

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "tools/sim/counter_rng.hpp"
+#include "tools/sim/materials.hpp"
 #include "tools/sim/scene_builder.hpp"
 
 namespace canyon::sim {
@@ -17,7 +18,7 @@ BodyShape vehicle_body(const PresetParameters& p, Random& rng) {
   const double pick = rng.uniform();
   if (pick < p.bus_share) return bus_shape();
   if (pick < p.bus_share + p.truck_share) return truck_shape();
-  return car_shape(float(rng.uniform(0.05, 0.5)));
+  return car_shape(float(rng.uniform(material::kPaintDarkest, material::kPaintBrightest)));
 }
 
 // Draws a count with mean `expected` (its integer part, plus one more with the fraction's chance).
@@ -123,7 +124,7 @@ Agent ego_agent(const PresetParameters& preset, const StreetGrid& grid, double d
   if (preset.corridor) i = 0;
   Agent ego;
   ego.ego = true;
-  ego.body = car_shape(0.2f);
+  ego.body = car_shape(material::kPaintDarkest);
   ego.cruise_speed = preset.ego_speed;
   const double length = (duration + kTrafficWarmUp) * preset.ego_speed * 1.1 + 200.0;
   const RouteStart start{i, j, 0, grid.lanes_per_direction - 1, grid.half_width + 15.0};

@@ -2,6 +2,7 @@
 // concrete slab with parapets on pillars standing in the street's median.
 #include <cmath>
 
+#include "tools/sim/materials.hpp"
 #include "tools/sim/mesh_builder.hpp"
 #include "tools/sim/scene_builder.hpp"
 
@@ -11,7 +12,6 @@ namespace {
 constexpr double kSegment = 10.0;   // decks follow the grades in pieces this long
 constexpr double kPillarSpacing = 30.0;
 constexpr double kDeckThickness = 1.2;
-constexpr float kConcrete = 0.12f;
 
 // A slab along a street (axis kX: along x at y = line), between along-positions a and b, lateral offsets
 // [lo, hi] from the centreline and heights [z_lo, z_hi] above the ground under the centreline.
@@ -26,7 +26,7 @@ void add_slab(StaticMesh& mesh, const HeightField& ground, Axis axis, double lin
   const Eigen::Vector3d c[8] = {point(a, lo, z_lo), point(b, lo, z_lo), point(b, hi, z_lo), point(a, hi, z_lo),
                                 point(a, lo, z_hi), point(b, lo, z_hi), point(b, hi, z_hi), point(a, hi, z_hi)};
   const int faces[6][4] = {{4, 5, 6, 7}, {0, 3, 2, 1}, {0, 1, 5, 4}, {2, 3, 7, 6}, {1, 2, 6, 5}, {0, 4, 7, 3}};
-  for (const auto& f : faces) add_quad(mesh, c[f[0]], c[f[1]], c[f[2]], c[f[3]], kConcrete);
+  for (const auto& f : faces) add_quad(mesh, c[f[0]], c[f[1]], c[f[2]], c[f[3]], material::kConcrete);
 }
 
 // Is a pillar at `along` inside a junction with one of the crossing streets?
