@@ -15,6 +15,16 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
 endif()
 
+# x86-64-v3 (AVX2, BMI2, F16C) is on every machine canyon targets here (the 2-core CI kind and the GPU
+# hosts); set CANYON_X86_ISA to "" for an older CPU. Fused multiply-adds stay off where parity needs it.
+set(CANYON_X86_ISA "x86-64-v3" CACHE STRING "-march level for host code (empty: compiler default)")
+# The flag is part of canyon_core's interface: Eigen's fixed-size types change alignment with AVX, so code
+# that links canyon (host code under nvcc included) must be compiled for the same ISA.
+set(CANYON_ISA_FLAGS "")
+if(CANYON_X86_ISA AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  set(CANYON_ISA_FLAGS -march=${CANYON_X86_ISA})
+endif()
+
 include(GNUInstallDirs)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED COMPONENTS CXX)

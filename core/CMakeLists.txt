@@ -13,6 +13,10 @@ target_link_libraries(canyon_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_j
 target_compile_definitions(canyon_core PUBLIC CANYON_VERSION="${PROJECT_VERSION}"
                            PRIVATE CANYON_GIT_REVISION="${CANYON_GIT_REVISION}")
 set_target_properties(canyon_core PROPERTIES OUTPUT_NAME canyon_core)
+if(CANYON_ISA_FLAGS)
+  target_compile_options(canyon_core PUBLIC $<$<COMPILE_LANGUAGE:CXX>:${CANYON_ISA_FLAGS}>
+                                            $<$<COMPILE_LANGUAGE:CUDA>:-Xcompiler=${CANYON_ISA_FLAGS}>)
+endif()
 
 # Each concern adds its own sources.
 add_subdirectory(registration)

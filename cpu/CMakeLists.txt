@@ -3,9 +3,9 @@ add_library(canyon_cpu
   cpu_backend.cpp
   covariances.cpp
   downsample.cpp
+  group_by_voxel.cpp
   kdtree.cpp
   linearize.cpp
-  sort_by_voxel.cpp
   voxel_map.cpp
 )
 add_library(canyon::cpu ALIAS canyon_cpu)

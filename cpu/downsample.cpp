@@ -1,7 +1,7 @@
 #include "cpu/downsample.hpp"
 
 #include "core/math/voxel_key.hpp"
-#include "cpu/sort_by_voxel.hpp"
+#include "cpu/group_by_voxel.hpp"
 
 namespace canyon::cpu {
 
@@ -25,16 +25,18 @@ PointCloud downsample(const PointCloud& cloud, const DownsampleParams& params, i
     const float r2 = squared_norm(p);
     keys[i] = (r2 > min_sq && r2 <= max_sq) ? voxel_key(p, inv) : kInvalidVoxelKey;
   }
-  const std::vector<KeyedIndex> sorted = sort_by_voxel(keys, threads);
-  const std::vector<uint32_t> runs = voxel_runs(sorted);
-  const int64_t voxels = int64_t(runs.size()) - 1;
-  out.points.resize(voxels);
-#pragma omp parallel for num_threads(threads) schedule(static)
-  for (int64_t v = 0; v < voxels; ++v) {
-    Vec3d sum{0, 0, 0};
-    for (uint32_t j = runs[v]; j < runs[v + 1]; ++j) sum = sum + cast_v3<double>(cloud.points[sorted[j].index]);
-    out.points[v] = cast_v3<float>((1.0 / (runs[v + 1] - runs[v])) * sum);
+  const VoxelGrouping g = group_by_voxel(keys);
+  // Sums in point order, whatever the thread count.
+  std::vector<Vec3d> sums(g.keys.size(), Vec3d{0, 0, 0});
+  std::vector<uint32_t> counts(g.keys.size(), 0);
+  for (int64_t i = 0; i < n; ++i) {
+    const uint32_t v = g.voxel_of[i];
+    if (v == kNoVoxel) continue;
+    sums[v] = sums[v] + cast_v3<double>(cloud.points[i]);
+    ++counts[v];
   }
+  out.points.resize(g.keys.size());
+  for (std::size_t v = 0; v < g.keys.size(); ++v) out.points[v] = cast_v3<float>((1.0 / counts[v]) * sums[v]);
   return out;
 }
 

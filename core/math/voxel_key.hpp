@@ -16,9 +16,16 @@ struct VoxelCoord {
 constexpr int32_t kVoxelCoordOffset = 1 << 20;
 constexpr uint64_t kInvalidVoxelKey = ~uint64_t(0);
 
+// floor() for |x| < 2^31 without a libm call (baseline x86-64 has no SSE4.1 rounding instruction).
+// Values beyond the voxel range map to INT32_MIN, which voxel_coord_in_range rejects.
+CANYON_HD int32_t floor_to_int(float x) {
+  if (!(x > -2e9f && x < 2e9f)) return INT32_MIN;
+  const int32_t i = int32_t(x);
+  return i - (x < float(i) ? 1 : 0);
+}
+
 CANYON_HD VoxelCoord voxel_coord(Vec3f p, float inv_resolution) {
-  return {int32_t(floorf(p.x * inv_resolution)), int32_t(floorf(p.y * inv_resolution)),
-          int32_t(floorf(p.z * inv_resolution))};
+  return {floor_to_int(p.x * inv_resolution), floor_to_int(p.y * inv_resolution), floor_to_int(p.z * inv_resolution)};
 }
 
 CANYON_HD bool voxel_coord_in_range(VoxelCoord c) {

@@ -42,11 +42,13 @@ RegistrationResult align(Backend& backend, const BackendTarget& target, const Ba
       const Vector6d dx = H.ldlt().solve(-b);
       if (!dx.allFinite()) break;
       T = orthonormalized(T * se3_exp(dx));
-      system = backend.linearize(target, source, to_rigidf(T), correspondence);
       if (small_update(dx, solver)) {
+        // The step is below the thresholds: H and b from one step earlier describe this pose as well, so
+        // the final pose costs no further linearisation.
         result.converged = true;
         break;
       }
+      system = backend.linearize(target, source, to_rigidf(T), correspondence);
       continue;
     }
 

@@ -21,6 +21,11 @@ struct Case {
   std::string method, backend;
 };
 
+// gtest prints a parameter with this instead of its bytes.
+void PrintTo(const Case& c, std::ostream* os) {
+  *os << c.method << "/" << c.backend;
+}
+
 class RealPairRegistration : public testing::TestWithParam<Case> {};
 
 void expect_near_both(const test::RealPair& pair, const Eigen::Isometry3d& T, const std::string& what) {

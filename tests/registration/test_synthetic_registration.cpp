@@ -20,6 +20,11 @@ struct Case {
   double tol_rotation_deg;  // deg
 };
 
+// gtest prints a parameter with this instead of its bytes.
+void PrintTo(const Case& c, std::ostream* os) {
+  *os << c.method << "/" << c.backend << " noise " << c.noise;
+}
+
 std::string case_name(const testing::TestParamInfo<Case>& info) {
   return info.param.method + "_" + info.param.backend + (info.param.noise > 0 ? "_noisy" : "_exact");
 }
