@@ -1,13 +1,13 @@
-// Simulation rate, in frames per second including writing the scans, at each requested thread count,
-// with the wall and CPU time (all threads) spent casting and writing per frame: on a shared machine the
-// CPU times tell what the frame costs. The world (city, traffic, BVH) is built once per run and timed
-// apart.
+// Simulation rate of `canyon simulate`, in frames per second including writing the scans (run_simulation
+// end to end, the world's construction excluded), at each requested thread count; then what one frame
+// costs, casting and writing apart, in wall and CPU time (all threads): on a shared machine the CPU times
+// tell what the frame costs.
 #include <omp.h>
 
 #include <CLI/CLI.hpp>
 #include <chrono>
-#include <ctime>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -25,6 +25,32 @@ double cpu_seconds() {
   timespec ts;
   clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
   return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
+}
+
+struct Breakdown {
+  double points = 0, cast = 0, cast_cpu = 0, write = 0, write_cpu = 0;  // per frame
+};
+
+// Casting and writing one after the other, each timed.
+Breakdown time_stages(const canyon::sim::SimulationOptions& options) {
+  canyon::sim::Simulation simulation(options);
+  const canyon::sim::SequenceWriter writer(options.output);
+  Breakdown b;
+  for (std::size_t k = 0; k < simulation.frames(); ++k) {
+    const auto t0 = Clock::now();
+    const double c0 = cpu_seconds();
+    const canyon::sim::Frame frame = simulation.simulate_frame(k);
+    const auto t1 = Clock::now();
+    const double c1 = cpu_seconds();
+    writer.write_scan(k, frame.cloud);
+    b.cast += std::chrono::duration<double>(t1 - t0).count();
+    b.cast_cpu += c1 - c0;
+    b.write += seconds_since(t1);
+    b.write_cpu += cpu_seconds() - c1;
+    b.points += double(frame.cloud.size());
+  }
+  const double n = double(simulation.frames());
+  return {b.points / n, 1e3 * b.cast / n, 1e3 * b.cast_cpu / n, 1e3 * b.write / n, 1e3 * b.write_cpu / n};
 }
 
 }  // namespace
@@ -47,35 +73,19 @@ int main(int argc, char** argv) {
   options.sensor = sensor;
   options.frames = frames;
   options.output = output;
-  std::printf("%-8s %-7s %7s %7s %8s %10s %8s %8s %8s %8s %9s\n", "preset", "sensor", "threads", "frames", "build s",
-              "points/fr", "cast ms", "cpu ms", "write ms", "cpu ms", "frames/s");
+  std::printf("%-8s %-7s %7s %7s %8s %10s %10s %8s %8s %8s %8s\n", "preset", "sensor", "threads", "frames", "build s",
+              "frames/s", "points/fr", "cast ms", "cpu ms", "write ms", "cpu ms");
   for (const int n : threads) {
     omp_set_num_threads(n);
-    const auto build_start = Clock::now();
-    canyon::sim::Simulation simulation(options);
-    const canyon::sim::SequenceWriter writer(output);
-    const double build = seconds_since(build_start);
-    double cast = 0.0, write = 0.0, cast_cpu = 0.0, write_cpu = 0.0;
-    std::size_t points = 0;
     const auto start = Clock::now();
-    for (std::size_t k = 0; k < simulation.frames(); ++k) {
-      const auto t0 = Clock::now();
-      const double c0 = cpu_seconds();
-      const canyon::sim::Frame frame = simulation.simulate_frame(k);
-      const auto t1 = Clock::now();
-      const double c1 = cpu_seconds();
-      writer.write_scan(k, frame.cloud);
-      cast += std::chrono::duration<double>(t1 - t0).count();
-      write += seconds_since(t1);
-      cast_cpu += c1 - c0;
-      write_cpu += cpu_seconds() - c1;
-      points += frame.cloud.size();
-    }
-    const double total = seconds_since(start);
-    const double count = double(simulation.frames());
-    std::printf("%-8s %-7s %7d %7zu %8.2f %10.0f %8.1f %8.1f %8.1f %8.1f %9.1f\n", preset.c_str(), sensor.c_str(), n,
-                simulation.frames(), build, double(points) / count, 1e3 * cast / count, 1e3 * cast_cpu / count,
-                1e3 * write / count, 1e3 * write_cpu / count, count / total);
+    double build = 0.0, run = 0.0;
+    canyon::sim::run_simulation(options, [&](const canyon::sim::SimulationProgress& p) {
+      if (p.frames_done == 0) build = seconds_since(start);
+      run = p.elapsed_s;
+    });
+    const Breakdown b = time_stages(options);
+    std::printf("%-8s %-7s %7d %7zu %8.2f %10.1f %10.0f %8.1f %8.1f %8.1f %8.1f\n", preset.c_str(), sensor.c_str(), n,
+                frames, build, double(frames) / run, b.points, b.cast, b.cast_cpu, b.write, b.write_cpu);
   }
   std::filesystem::remove_all(output);
   return 0;

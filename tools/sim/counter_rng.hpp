@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <initializer_list>
+#include <utility>
 
 namespace canyon::sim {
 
@@ -27,12 +28,16 @@ inline uint64_t hash_key(std::initializer_list<uint64_t> parts) {
 // Uniform in [0, 1) from the top 53 bits.
 inline double unit_uniform(uint64_t bits) { return double(bits >> 11) * 0x1.0p-53; }
 
-// A standard normal for `key`, by Box-Muller on two uniforms derived from it.
-inline double standard_normal(uint64_t key) {
+// Two independent standard normals for `key`: the cosine and sine branches of Box-Muller on two uniforms
+// derived from it.
+inline std::pair<double, double> standard_normal_pair(uint64_t key) {
   const double u1 = 1.0 - unit_uniform(mix64(key ^ 0x1ull));  // (0, 1]: log stays finite
   const double u2 = unit_uniform(mix64(key ^ 0x2ull));
-  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * M_PI * u2);
+  const double r = std::sqrt(-2.0 * std::log(u1));
+  return {r * std::cos(2.0 * M_PI * u2), r * std::sin(2.0 * M_PI * u2)};
 }
+
+inline double standard_normal(uint64_t key) { return standard_normal_pair(key).first; }
 
 // A standard normal conditioned on |x| <= limit, by resampling with the attempt number in the key.
 inline double truncated_normal(uint64_t key, double limit) {

@@ -97,11 +97,17 @@ void RayCaster::cast_static(const WorldRay* rays, int count, SurfaceHit* hits) c
 }
 
 void intersect_body(const PlacedBody& body, const WorldRay& ray, float tau, SurfaceHit& hit) {
+  // Most rays pass far from the body: reject them on its bounding sphere first.
+  const Eigen::Vector3f centre = body.position + tau * body.velocity;
+  const Eigen::Vector3f to_centre = centre - ray.origin;
+  const float along = to_centre.dot(ray.direction);
+  const float radius = body.shape->bounding_radius;
+  if (along < -radius || to_centre.squaredNorm() - along * along > radius * radius) return;
   const Eigen::Vector3f& w = body.angular_velocity;
   Eigen::Matrix3f w_hat;
   w_hat << 0, -w.z(), w.y(), w.z(), 0, -w.x(), -w.y(), w.x(), 0;
   const Eigen::Matrix3f R = body.rotation + tau * w_hat * body.rotation;
-  const Eigen::Vector3f o = R.transpose() * (ray.origin - (body.position + tau * body.velocity));
+  const Eigen::Vector3f o = R.transpose() * (ray.origin - centre);
   const Eigen::Vector3f d = R.transpose() * ray.direction;
   for (const BoxPart& part : body.shape->parts) {
     const float best = hit.hit ? hit.range : ray.max_range;

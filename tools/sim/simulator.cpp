@@ -93,10 +93,10 @@ Simulation::Simulation(const SimulationOptions& options)
                                             options.distortion);
 }
 
-Frame Simulation::simulate_frame(std::size_t frame) {
+Frame Simulation::simulate_frame(std::size_t frame, const std::function<void()>& alongside) {
   Frame f;
   const double t = stamp(frame);
-  f.cloud = sweep_->simulate(frame, t);
+  f.cloud = sweep_->simulate(frame, t, alongside);
   f.record.stamp = t;
   f.record.pose = ego_->pose(t);
   f.record.motion_difference = motion_difference(f.record.pose, ego_->pose(t + sensor_.sweep_period_s()));
@@ -111,15 +111,22 @@ void run_simulation(const SimulationOptions& options, const std::function<void(c
   std::vector<FrameRecord> records;
   if (progress) progress({0, simulation.frames(), 0.0});
   const auto start = std::chrono::steady_clock::now();
+  const auto written = [&](std::size_t frames_done) {
+    const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start;
+    if (progress) progress({frames_done, simulation.frames(), elapsed.count()});
+  };
+  // Each scan is compressed and written by one of the threads casting the next sweep.
+  PointCloud previous;
   for (std::size_t k = 0; k < simulation.frames(); ++k) {
-    Frame frame = simulation.simulate_frame(k);
-    writer.write_scan(k, frame.cloud);
+    Frame frame = simulation.simulate_frame(k, [&] {
+      if (k > 0) writer.write_scan(k - 1, previous);
+    });
     records.push_back(frame.record);
-    if (progress) {
-      const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start;
-      progress({k + 1, simulation.frames(), elapsed.count()});
-    }
+    if (k > 0) written(k);
+    previous = std::move(frame.cloud);
   }
+  writer.write_scan(simulation.frames() - 1, previous);
+  written(simulation.frames());
   writer.write_side_files(records);
 }
 

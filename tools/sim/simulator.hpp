@@ -44,7 +44,8 @@ class Simulation {
 
   std::size_t frames() const { return frames_; }
   double stamp(std::size_t frame) const { return t0_ + double(frame) * sensor_.sweep_period_s(); }
-  Frame simulate_frame(std::size_t frame);
+  // `alongside` runs on one of the casting threads (see SweepSimulator::simulate).
+  Frame simulate_frame(std::size_t frame, const std::function<void()>& alongside = {});
 
   const SensorModel& sensor() const { return sensor_; }
   const StaticScene& scene() const { return scene_; }
@@ -73,7 +74,7 @@ struct SimulationProgress {
 };
 
 // Builds the world, simulates every frame and writes the sequence to options.output. `progress` is
-// called once the world is built (0 frames done) and after each frame is written.
+// called once the world is built (0 frames done) and after each scan is written.
 void run_simulation(const SimulationOptions& options,
                     const std::function<void(const SimulationProgress&)>& progress = {});
 

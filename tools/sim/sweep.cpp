@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 
 #include "core/math/se3.hpp"
 #include "tools/sim/counter_rng.hpp"
@@ -132,10 +133,12 @@ void SweepSimulator::fire_sequence(int q, uint64_t frame, double stamp, const Ei
     const double cosine = std::abs(hit.normal.dot(rays[l].direction));
     if (hit.range > sensor_.detection_range(hit.reflectivity * std::sqrt(std::sqrt(cosine)))) continue;
     const uint64_t key = hash_key({seed_, 0x5e1509, frame, uint64_t(q), uint64_t(l)});
-    const double range = hit.range + sensor_.range_noise_sigma_m * truncated_normal(key, kNoiseTruncation);
+    const auto [draw, shot_noise] = standard_normal_pair(key);
+    const double noise = std::abs(draw) <= kNoiseTruncation ? draw : truncated_normal(mix64(key), kNoiseTruncation);
+    const double range = hit.range + sensor_.range_noise_sigma_m * noise;
     if (range < sensor_.min_range_m || range > sensor_.max_range_m) continue;
     const Eigen::Vector3f p = float(range) * directions_[std::size_t(q) * lasers + l];
-    const double energy = 255.0 * hit.reflectivity * cosine * (1.0 + kIntensityNoise * standard_normal(mix64(key ^ 0x1e)));
+    const double energy = 255.0 * hit.reflectivity * cosine * (1.0 + kIntensityNoise * shot_noise);
     out.point = {p.x(), p.y(), p.z()};
     out.intensity = float(std::clamp(std::round(energy), 0.0, 255.0));
     out.label = uint8_t(hit.label);
@@ -144,7 +147,7 @@ void SweepSimulator::fire_sequence(int q, uint64_t frame, double stamp, const Ei
   }
 }
 
-PointCloud SweepSimulator::simulate(uint64_t frame, double stamp) {
+PointCloud SweepSimulator::simulate(uint64_t frame, double stamp, const std::function<void()>& alongside) {
   const double period = sensor_.sequence_period_s;
   std::vector<Eigen::Isometry3d> poses(std::size_t(sequences_) + 1);
   if (distortion_) {
@@ -154,8 +157,24 @@ PointCloud SweepSimulator::simulate(uint64_t frame, double stamp) {
     std::fill(poses.begin(), poses.end(), ego_.pose(stamp));
   }
   const std::vector<Candidate> candidates = moving_candidates(poses, stamp);
-#pragma omp parallel for schedule(dynamic, 32)
-  for (int q = 0; q < sequences_; ++q) fire_sequence(q, frame, stamp, poses[q], poses[q + 1], candidates);
+  std::exception_ptr failure;
+#pragma omp parallel
+  {
+    // One thread runs the side job first, then joins the others on the remaining firing sequences.
+    if (alongside) {
+#pragma omp single nowait
+      {
+        try {
+          alongside();
+        } catch (...) {
+          failure = std::current_exception();
+        }
+      }
+    }
+#pragma omp for schedule(dynamic, 32)
+    for (int q = 0; q < sequences_; ++q) fire_sequence(q, frame, stamp, poses[q], poses[q + 1], candidates);
+  }
+  if (failure) std::rethrow_exception(failure);
 
   const int lasers = int(sensor_.lasers.size());
   std::size_t count = 0;

@@ -7,6 +7,7 @@
 // sensor yields a distorted scan); `time` is seconds from the sweep start (the scan's stamp). Without
 // distortion the sensor and the traffic stay where they are at the sweep start.
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "core/types/point_cloud.hpp"
@@ -24,7 +25,9 @@ class SweepSimulator {
                  uint64_t seed, bool distortion);
 
   // Fields: x y z intensity ring time label moving, in firing order (sequence, then laser).
-  PointCloud simulate(uint64_t frame, double stamp);
+  // `alongside` (if any) runs on one of the casting threads while the others cast (writing the previous
+  // scan, say): the work shares the threads instead of competing with them. Its exception is rethrown.
+  PointCloud simulate(uint64_t frame, double stamp, const std::function<void()>& alongside = {});
 
  private:
   struct Candidate {
