@@ -29,6 +29,7 @@ double cpu_seconds() {
 
 struct Breakdown {
   double points = 0, cast = 0, cast_cpu = 0, write = 0, write_cpu = 0;  // per frame
+  std::size_t triangles = 0;                                            // of the static scene
 };
 
 // Casting and writing one after the other, each timed.
@@ -50,7 +51,8 @@ Breakdown time_stages(const canyon::sim::SimulationOptions& options) {
     b.points += double(frame.cloud.size());
   }
   const double n = double(simulation.frames());
-  return {b.points / n, 1e3 * b.cast / n, 1e3 * b.cast_cpu / n, 1e3 * b.write / n, 1e3 * b.write_cpu / n};
+  return {b.points / n, 1e3 * b.cast / n, 1e3 * b.cast_cpu / n, 1e3 * b.write / n, 1e3 * b.write_cpu / n,
+          simulation.scene().triangle_count()};
 }
 
 }  // namespace
@@ -73,8 +75,8 @@ int main(int argc, char** argv) {
   options.sensor = sensor;
   options.frames = frames;
   options.output = output;
-  std::printf("%-8s %-7s %7s %7s %8s %10s %10s %8s %8s %8s %8s\n", "preset", "sensor", "threads", "frames", "build s",
-              "frames/s", "points/fr", "cast ms", "cpu ms", "write ms", "cpu ms");
+  std::printf("%-8s %-7s %9s %7s %7s %8s %10s %10s %8s %8s %8s %8s\n", "preset", "sensor", "triangles", "threads",
+              "frames", "build s", "frames/s", "points/fr", "cast ms", "cpu ms", "write ms", "cpu ms");
   for (const int n : threads) {
     omp_set_num_threads(n);
     const auto start = Clock::now();
@@ -84,8 +86,8 @@ int main(int argc, char** argv) {
       run = p.elapsed_s;
     });
     const Breakdown b = time_stages(options);
-    std::printf("%-8s %-7s %7d %7zu %8.2f %10.1f %10.0f %8.1f %8.1f %8.1f %8.1f\n", preset.c_str(), sensor.c_str(), n,
-                frames, build, double(frames) / run, b.points, b.cast, b.cast_cpu, b.write, b.write_cpu);
+    std::printf("%-8s %-7s %9zu %7d %7zu %8.2f %10.1f %10.0f %8.1f %8.1f %8.1f %8.1f\n", preset.c_str(), sensor.c_str(),
+                b.triangles, n, frames, build, double(frames) / run, b.points, b.cast, b.cast_cpu, b.write, b.write_cpu);
   }
   std::filesystem::remove_all(output);
   return 0;

@@ -28,8 +28,6 @@ struct StreetGrid {
 
   // Offset of driving lane `lane` (0 = next to the centre) to the right of the direction of travel.
   double lane_offset(int lane) const { return median_half_width + (lane + 0.5) * lane_width; }
-  // Offset of the parking lane's centre, when there is one.
-  double parking_offset() const { return half_width - 0.5 * parking_width; }
   Eigen::Vector2d junction(int i, int j) const { return {x_lines[i], y_lines[j]}; }
   int nx() const { return int(x_lines.size()); }
   int ny() const { return int(y_lines.size()); }

@@ -58,7 +58,6 @@ class Random {
   // Uniform integer in [lo, hi].
   int integer(int lo, int hi) { return lo + int(uniform() * double(hi - lo + 1)); }
   bool chance(double p) { return uniform() < p; }
-  double normal() { return standard_normal(next()); }
 
  private:
   uint64_t state_;

@@ -32,12 +32,6 @@ void add_skirt_side(StaticMesh& mesh, const HeightField& ground, const std::vect
 
 }  // namespace
 
-void add_triangle(StaticMesh& mesh, const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
-                  float reflectivity) {
-  const uint32_t ia = add_vertex(mesh, a), ib = add_vertex(mesh, b), ic = add_vertex(mesh, c);
-  add_face(mesh, ia, ib, ic, reflectivity);
-}
-
 void add_quad(StaticMesh& mesh, const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
               const Eigen::Vector3d& d, float reflectivity) {
   const uint32_t ia = add_vertex(mesh, a), ib = add_vertex(mesh, b), ic = add_vertex(mesh, c),

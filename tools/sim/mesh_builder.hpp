@@ -8,8 +8,6 @@
 
 namespace canyon::sim {
 
-void add_triangle(StaticMesh& mesh, const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
-                  float reflectivity);
 void add_quad(StaticMesh& mesh, const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
               const Eigen::Vector3d& d, float reflectivity);
 

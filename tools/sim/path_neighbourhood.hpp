@@ -21,7 +21,6 @@ class PathNeighbourhood {
   }
   // The bounding box of the points grown by `margin`: x0, y0, x1, y1.
   Eigen::Vector4d bounds(double margin) const;
-  const std::vector<Eigen::Vector2d>& points() const { return points_; }
 
  private:
   std::vector<Eigen::Vector2d> points_;

@@ -72,9 +72,4 @@ PathPose RoadPath::sample(double s) const {
   return {end_, end_heading_};
 }
 
-double RoadPath::curvature_at(double s) const {
-  if (pieces_.empty()) return 0.0;
-  return std::abs(piece_at(std::clamp(s, 0.0, length())).curvature);
-}
-
 }  // namespace canyon::sim

@@ -27,8 +27,6 @@ class RoadPath {
   PathPose sample(double s) const;  // s is clamped to [0, length()]
   double length() const { return pieces_.empty() ? 0.0 : pieces_.back().s0 + pieces_.back().length; }
   PathPose end() const { return {end_, end_heading_}; }
-  // |curvature| of the piece holding s (0 on lines and shifts).
-  double curvature_at(double s) const;
 
  private:
   enum class Kind { kLine, kArc, kShift };

@@ -5,6 +5,7 @@
 #include <exception>
 
 #include "core/math/se3.hpp"
+#include "core/types/error.hpp"
 #include "tools/sim/counter_rng.hpp"
 
 namespace canyon::sim {
@@ -36,6 +37,9 @@ SweepSimulator::SweepSimulator(const SensorModel& sensor, const RayCaster& caste
     : sensor_(sensor), caster_(caster), ego_(ego), traffic_(traffic), seed_(seed), distortion_(distortion),
       sequences_(sensor.sequences_per_sweep()) {
   const int lasers = int(sensor.lasers.size());
+  if (lasers == 0 || lasers > kMaxLasers) {
+    throw InputError("sensor " + sensor.name + ": " + std::to_string(lasers) + " lasers (1 to 64 supported)");
+  }
   directions_.resize(std::size_t(sequences_) * lasers);
   samples_.resize(directions_.size());
   for (int q = 0; q < sequences_; ++q) {
@@ -47,12 +51,14 @@ SweepSimulator::SweepSimulator(const SensorModel& sensor, const RayCaster& caste
   }
 }
 
-std::vector<SweepSimulator::Candidate> SweepSimulator::moving_candidates(const std::vector<Eigen::Isometry3d>& poses,
-                                                                         double stamp) const {
-  std::vector<Candidate> out;
+SweepSimulator::MovingCandidates SweepSimulator::moving_candidates(const Eigen::Isometry3d& first,
+                                                                  const Eigen::Isometry3d& last, double stamp) const {
+  MovingCandidates out;
   if (!traffic_) return out;
   const double end = distortion_ ? stamp + sequences_ * sensor_.sequence_period_s : stamp;
-  const Eigen::Vector3d a = poses.front().translation(), b = poses.back().translation();
+  const Eigen::Vector3d a = first.translation(), b = last.translation();
+  const double travel = (b - a).norm();
+  const double turn = rotation_angle(first.inverse() * last);
   for (std::size_t k = 0; k < traffic_->size(); ++k) {
     const Agent& agent = traffic_->agent(k);
     if (agent.ego || agent.body.parts.empty()) continue;
@@ -61,7 +67,18 @@ std::vector<SweepSimulator::Candidate> SweepSimulator::moving_candidates(const s
     // The chord's midpoint and half its length, plus room for the arc of a turn.
     const Eigen::Vector3d centre = 0.5 * (p0 + p1);
     const double radius = agent.body.bounding_radius + 0.5 * (p1 - p0).norm() + 0.1;
-    if (distance_to_segment(centre, a, b) - radius < sensor_.max_range_m) out.push_back({k, centre, radius});
+    if (distance_to_segment(centre, a, b) - radius >= sensor_.max_range_m) continue;
+    const uint32_t index = uint32_t(out.bodies.size());
+    out.bodies.push_back({k, centre, radius});
+    // The azimuths (as the sensor counts them at the sweep start) the sphere spans from anywhere the
+    // sensor is during the sweep, widened by the sensor's turn and the lasers' spread in a sequence.
+    const Eigen::Vector3d local = first.inverse() * centre;
+    const double horizontal = std::hypot(local.x(), local.y());
+    double half_width = M_PI;
+    if (horizontal - travel > radius + travel) half_width = std::asin((radius + travel) / (horizontal - travel)) + turn + 0.01;
+    const double middle = std::atan2(-local.y(), local.x()) * 180.0 / M_PI;
+    const int lo = int(std::floor(middle - half_width * 180.0 / M_PI)), hi = int(std::floor(middle + half_width * 180.0 / M_PI));
+    for (int degree = lo; degree <= std::min(hi, lo + 359); ++degree) out.by_azimuth[((degree % 360) + 360) % 360].push_back(index);
   }
   return out;
 }
@@ -83,7 +100,7 @@ PlacedBody SweepSimulator::place(const Candidate& c, double t) const {
 }
 
 void SweepSimulator::fire_sequence(int q, uint64_t frame, double stamp, const Eigen::Isometry3d& pose,
-                                   const Eigen::Isometry3d& next_pose, const std::vector<Candidate>& candidates) {
+                                   const Eigen::Isometry3d& next_pose, const MovingCandidates& candidates) {
   const int lasers = int(sensor_.lasers.size());
   const double period = sensor_.sequence_period_s;
   const double t_sequence = distortion_ ? stamp + q * period : stamp;
@@ -97,7 +114,9 @@ void SweepSimulator::fire_sequence(int q, uint64_t frame, double stamp, const Ei
   const Eigen::Vector3d fan_normal = R * Eigen::Vector3d(std::sin(azimuth), std::cos(azimuth), 0.0);
   const Eigen::Vector3d fan_forward = R * Eigen::Vector3d(std::cos(azimuth), -std::sin(azimuth), 0.0);
   std::vector<PlacedBody> placed;
-  for (const Candidate& c : candidates) {
+  const int degree = int(azimuth * 180.0 / M_PI) % 360;
+  for (const uint32_t index : candidates.by_azimuth[degree]) {
+    const Candidate& c = candidates.bodies[index];
     const Eigen::Vector3d rel = c.centre - o;
     // 0.01 rad covers the spread of the lasers' azimuths within one sequence (< 0.2 degrees).
     const double margin = c.radius + 0.01 * rel.norm() + v.norm() * period + 0.1;
@@ -149,14 +168,10 @@ void SweepSimulator::fire_sequence(int q, uint64_t frame, double stamp, const Ei
 
 PointCloud SweepSimulator::simulate(uint64_t frame, double stamp, const std::function<void()>& alongside) {
   const double period = sensor_.sequence_period_s;
-  std::vector<Eigen::Isometry3d> poses(std::size_t(sequences_) + 1);
-  if (distortion_) {
-#pragma omp parallel for schedule(static)
-    for (int q = 0; q <= sequences_; ++q) poses[q] = ego_.pose(stamp + q * period);
-  } else {
-    std::fill(poses.begin(), poses.end(), ego_.pose(stamp));
-  }
-  const std::vector<Candidate> candidates = moving_candidates(poses, stamp);
+  const Eigen::Isometry3d start = ego_.pose(stamp);
+  // The sensor's pose at the start of sequence q (frozen at the sweep's start without distortion).
+  const auto pose_at = [&](int q) { return distortion_ ? ego_.pose(stamp + q * period) : start; };
+  const MovingCandidates candidates = moving_candidates(start, pose_at(sequences_), stamp);
   std::exception_ptr failure;
 #pragma omp parallel
   {
@@ -172,7 +187,7 @@ PointCloud SweepSimulator::simulate(uint64_t frame, double stamp, const std::fun
       }
     }
 #pragma omp for schedule(dynamic, 32)
-    for (int q = 0; q < sequences_; ++q) fire_sequence(q, frame, stamp, poses[q], poses[q + 1], candidates);
+    for (int q = 0; q < sequences_; ++q) fire_sequence(q, frame, stamp, pose_at(q), pose_at(q + 1), candidates);
   }
   if (failure) std::rethrow_exception(failure);
 

@@ -6,6 +6,7 @@
 // Points are in the sensor frame at their own firing time, as a real driver reports them (so a moving
 // sensor yields a distorted scan); `time` is seconds from the sweep start (the scan's stamp). Without
 // distortion the sensor and the traffic stay where they are at the sweep start.
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <vector>
@@ -35,6 +36,11 @@ class SweepSimulator {
     Eigen::Vector3d centre;  // a sphere holding the body throughout the sweep
     double radius;
   };
+  // The bodies within range during a sweep, and for each degree of azimuth those that may cross it.
+  struct MovingCandidates {
+    std::vector<Candidate> bodies;
+    std::array<std::vector<uint32_t>, 360> by_azimuth;
+  };
   struct Sample {
     Vec3f point;
     float intensity;
@@ -43,10 +49,11 @@ class SweepSimulator {
     bool valid;
   };
 
-  std::vector<Candidate> moving_candidates(const std::vector<Eigen::Isometry3d>& poses, double stamp) const;
+  // From the sensor's poses at the sweep's start and end.
+  MovingCandidates moving_candidates(const Eigen::Isometry3d& first, const Eigen::Isometry3d& last, double stamp) const;
   PlacedBody place(const Candidate& c, double t) const;
   void fire_sequence(int q, uint64_t frame, double stamp, const Eigen::Isometry3d& pose,
-                     const Eigen::Isometry3d& next_pose, const std::vector<Candidate>& candidates);
+                     const Eigen::Isometry3d& next_pose, const MovingCandidates& candidates);
 
   const SensorModel& sensor_;
   const RayCaster& caster_;
