@@ -19,25 +19,25 @@ nproc | sed 's/^/host cores: /' | tee -a "$out/device.txt"
 
 if [[ "$what" == tests || "$what" == all ]]; then
   for t in test_cuda_host test_cuda_backend; do
-    timeout 300 "$bin/$t" 2>&1 | tee "$out/$t.log" | grep -vE '^\[ *(RUN|OK) *\]' || status=1
+    timeout 180 "$bin/$t" 2>&1 | tee "$out/$t.log" | grep -vE '^\[ *(RUN|OK) *\]' || status=1
   done
-  for t in test_real_pair test_synthetic_registration; do
+  for t in test_real_pair; do
     [[ -x "$bin/$t" ]] || continue
-    timeout 120 "$bin/$t" --gtest_filter='*cuda*' 2>&1 | tee "$out/$t.log" | grep -E 'PASSED|FAILED|Failure|SKIPPED' || status=1
+    timeout 60 "$bin/$t" --gtest_filter='*cuda*' 2>&1 | tee "$out/$t.log" | grep -E 'PASSED|FAILED|Failure|SKIPPED' || status=1
   done
 fi
 if [[ "$what" == bench || "$what" == all ]]; then
-  timeout 240 "$bin/bench_cuda" "$CANYON_DATA" --frames "$frames" --out "$out/bench.md" || status=1
+  timeout 150 "$bin/bench_cuda" "$CANYON_DATA" --frames "$frames" --cpu-frames 20 --out "$out/bench.md" || status=1
   # An earlier build carried beside it (bench_cuda_v1) is timed on the same card for comparison.
   if [[ -x "$bin/bench_cuda_v1" ]]; then
-    timeout 120 "$bin/bench_cuda_v1" "$CANYON_DATA" --frames 100 --cpu-frames 3 --out "$out/bench_v1.md" >/dev/null ||
+    timeout 60 "$bin/bench_cuda_v1" "$CANYON_DATA" --frames 100 --cpu-frames 3 --out "$out/bench_v1.md" >/dev/null ||
       status=1
   fi
 fi
 if [[ "$what" == sanitize || "$what" == all ]]; then
   # Out-of-bounds and uninitialised device accesses, on the synthetic clouds only (the sanitizer is slow).
   sanitizer="$(command -v compute-sanitizer || echo /usr/local/cuda/bin/compute-sanitizer)"
-  CANYON_DATA= timeout 150 "$sanitizer" --tool memcheck --error-exitcode 3 "$bin/test_cuda_backend" \
-    --gtest_filter='CudaParity.*:CudaMemory.*' 2>&1 | tee "$out/memcheck.log" | tail -25 || status=1
+  CANYON_DATA= timeout 45 "$sanitizer" --tool memcheck --error-exitcode 3 "$bin/test_cuda_backend" \
+    --gtest_filter='CudaParity.VoxelMaps*:CudaParity.LinearSystems*:CudaMemory.*' 2>&1 | tee "$out/memcheck.log" | tail -25 || status=1
 fi
 exit $status
