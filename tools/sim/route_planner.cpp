@@ -30,11 +30,12 @@ bool next_junction(const StreetGrid& grid, Junction at, int direction, Junction&
   return next.i >= 0 && next.j >= 0 && next.i < grid.nx() && next.j < grid.ny();
 }
 
-double right_turn_radius(const StreetGrid& grid, double offset) {
-  // Hug the corner: a radius that keeps the path clear of the kerb corner (< 3.4 x the kerb distance).
+// Turns are sized by where the lanes' lines meet (see RoadPath::add_turn).
+double right_turn_corner(const StreetGrid& grid, double offset) {
+  // Hug the kerb corner without cutting it.
   return std::clamp(2.5 * (grid.half_width - offset), 4.0, 12.0);
 }
-double left_turn_radius(const StreetGrid& grid, double offset) {
+double left_turn_corner(const StreetGrid& grid, double offset) {
   return std::max(5.0, grid.half_width + offset - 1.0);
 }
 
@@ -42,8 +43,8 @@ double left_turn_radius(const StreetGrid& grid, double offset) {
 double stretch_end(const StreetGrid& grid, Maneuver m, double offset) {
   switch (m) {
     case Maneuver::kStraight: return grid.half_width;
-    case Maneuver::kRight: return -offset - right_turn_radius(grid, offset);
-    case Maneuver::kLeft: return offset - left_turn_radius(grid, offset);
+    case Maneuver::kRight: return -offset - right_turn_corner(grid, offset);
+    case Maneuver::kLeft: return offset - left_turn_corner(grid, offset);
   }
   return 0.0;
 }
@@ -113,10 +114,12 @@ Route plan_grid_route(const StreetGrid& grid, const RouteStart& start, double mi
     const double offset = grid.lane_offset(lane);
     if (maneuver != Maneuver::kStraight) {
       const bool turn_right = maneuver == Maneuver::kRight;
-      const double radius = turn_right ? right_turn_radius(grid, offset) : left_turn_radius(grid, offset);
-      const double arc_begin = route.path.length();
-      route.path.add_arc(radius, turn_right ? -0.5 * M_PI : 0.5 * M_PI);
-      route.limits.push_back({arc_begin, route.path.length(), std::sqrt(kLateralAcceleration * radius)});
+      const double corner = turn_right ? right_turn_corner(grid, offset) : left_turn_corner(grid, offset);
+      const double turn_begin = route.path.length();
+      const double angle = turn_right ? -0.5 * M_PI : 0.5 * M_PI;
+      route.path.add_turn(corner, angle);
+      const double peak = peak_curvature_of_turn(route.path.length() - turn_begin, angle);
+      route.limits.push_back({turn_begin, route.path.length(), std::sqrt(kLateralAcceleration / peak)});
       direction = turn_right ? (direction + 3) % 4 : (direction + 1) % 4;
     }
     if (!next_junction(grid, target, direction, target)) break;
@@ -132,13 +135,13 @@ Route plan_block_walk(const Block& block, double inset, int laps) {
   route.path = RoadPath({0.5 * (block.x0 + block.x1), block.y0 + inset}, 0.0);
   route.path.add_line(0.5 * width);
   for (int lap = 0; lap < laps; ++lap) {
-    route.path.add_arc(kCorner, 0.5 * M_PI);
+    route.path.add_turn(kCorner, 0.5 * M_PI);
     route.path.add_line(depth);
-    route.path.add_arc(kCorner, 0.5 * M_PI);
+    route.path.add_turn(kCorner, 0.5 * M_PI);
     route.path.add_line(width);
-    route.path.add_arc(kCorner, 0.5 * M_PI);
+    route.path.add_turn(kCorner, 0.5 * M_PI);
     route.path.add_line(depth);
-    route.path.add_arc(kCorner, 0.5 * M_PI);
+    route.path.add_turn(kCorner, 0.5 * M_PI);
     route.path.add_line(width);
   }
   route.zone_starts.push_back(0.0);

@@ -54,7 +54,7 @@ SensorModel hdl32e() {
   s.sequence_period_s = 46.08 * kMicro;
   s.min_range_m = 0.4;  // the driver calibration's minimum (velodyne_reference summary.json)
   s.max_range_m = 100.0;
-  s.reflectivity_at_max_range = 0.4;
+  s.reflectivity_at_max_range = 0.4;  // the data sheet's 80-100 m names no reflectivity: 100 m at 40 %
   s.range_noise_sigma_m = 0.02;  // data sheet: < 2 cm accuracy
   assign_rings(s);
   return s;
@@ -71,8 +71,8 @@ SensorModel vlp16() {
   }
   s.sequence_period_s = 55.296 * kMicro;
   s.min_range_m = 0.4;
-  s.max_range_m = 100.0;
-  s.reflectivity_at_max_range = 0.4;
+  s.max_range_m = 100.0;  // data sheet: up to 100 m
+  s.reflectivity_at_max_range = 0.4;  // as the HDL-32E
   s.range_noise_sigma_m = 0.03;  // data sheet: +-3 cm typical
   assign_rings(s);
   return s;

@@ -26,8 +26,8 @@ struct SensorModel {
   double rotation_hz = 10.0;
   double min_range_m = 0.0;
   double max_range_m = 0.0;
-  // Reflectivity (times the cosine of incidence) still detected at max_range_m; darker targets are seen
-  // out to max_range_m * sqrt(reflectivity / this), the 1/r^2 law of the return energy.
+  // Apparent reflectivity still detected at max_range_m; darker targets are seen out to
+  // max_range_m * sqrt(reflectivity / this), the 1/r^2 law of the return energy.
   double reflectivity_at_max_range = 0.0;
   double range_noise_sigma_m = 0.0;
 

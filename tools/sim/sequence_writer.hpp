@@ -14,7 +14,7 @@ namespace canyon::sim {
 struct FrameRecord {
   double stamp = 0.0;
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  // T_world_scan
-  double motion_difference = 0.0;
+  double motion_difference = 0.0;  // from this frame to the next (the pose one sweep later for the last)
   double moving_share = 0.0;
   double mask_elevation_deg = 0.0;
 };

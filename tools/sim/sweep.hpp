@@ -5,7 +5,9 @@
 //
 // Points are in the sensor frame at their own firing time, as a real driver reports them (so a moving
 // sensor yields a distorted scan); `time` is seconds from the sweep start (the scan's stamp). Without
-// distortion the sensor and the traffic stay where they are at the sweep start.
+// distortion the sensor and the traffic stay where they are at the sweep start. `moving` marks points on
+// traffic (vehicles and pedestrians, also while they wait at a light); parked cars are static. Range
+// noise is Gaussian, truncated at 3 sigma.
 #include <array>
 #include <cstdint>
 #include <functional>

@@ -10,7 +10,7 @@
 namespace canyon::sim {
 namespace {
 
-constexpr double kMinSpacing = 12.0;  // between vehicles placed in one lane
+constexpr double kStartGap = 4.0;  // bumper to bumper, between vehicles placed in one lane
 
 const Eigen::Vector2d kDirections[4] = {{1, 0}, {0, 1}, {-1, 0}, {0, -1}};
 
@@ -43,13 +43,14 @@ void fill_street(const TrafficRequest& r, int i, int j, int direction, double le
     std::vector<double> along;
     for (int n = 0; n < count; ++n) along.push_back(rng.uniform(first, last));
     std::sort(along.begin(), along.end());
-    double previous = -1e9;
+    double previous_front = -1e9;
     for (const double s : along) {
       const Eigen::Vector2d at = a + s * kDirections[direction];
-      if (s - previous < kMinSpacing || (at - r.keep_free).norm() < 20.0) continue;
-      previous = s;
+      BodyShape body = vehicle_body(p, rng);
+      if (s - 0.5 * body.length < previous_front + kStartGap || (at - r.keep_free).norm() < 20.0) continue;
+      previous_front = s + 0.5 * body.length;
       Agent agent;
-      agent.body = vehicle_body(p, rng);
+      agent.body = std::move(body);
       agent.cruise_speed = p.traffic_speed * rng.uniform(0.85, 1.1);
       agent.level = level;
       const double length = (r.duration + kTrafficWarmUp) * agent.cruise_speed * 1.1 + 100.0;
