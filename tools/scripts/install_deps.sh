@@ -4,7 +4,8 @@
 # Usage: tools/scripts/install_deps.sh [--bench]   (--bench adds PCL, matplotlib and snakemake)
 set -euo pipefail
 packages=(build-essential cmake ninja-build git pkg-config libeigen3-dev libnanoflann-dev libcli11-dev
-          nlohmann-json3-dev robin-map-dev liblzf-dev libembree-dev libgtest-dev)
+          nlohmann-json3-dev robin-map-dev liblzf-dev libembree-dev libgtest-dev python3-matplotlib python3-numpy
+          snakemake)
 if [[ "${1:-}" == "--bench" ]]; then
   packages+=(libpcl-dev python3-matplotlib python3-numpy snakemake)
 fi
