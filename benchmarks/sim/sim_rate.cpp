@@ -51,8 +51,8 @@ Breakdown time_stages(const canyon::sim::SimulationOptions& options) {
     b.points += double(frame.cloud.size());
   }
   const double n = double(simulation.frames());
-  return {b.points / n, 1e3 * b.cast / n, 1e3 * b.cast_cpu / n, 1e3 * b.write / n, 1e3 * b.write_cpu / n,
-          simulation.scene().triangle_count()};
+  return {b.points / n,      1e3 * b.cast / n,      1e3 * b.cast_cpu / n,
+          1e3 * b.write / n, 1e3 * b.write_cpu / n, simulation.scene().triangle_count()};
 }
 
 }  // namespace
@@ -87,7 +87,8 @@ int main(int argc, char** argv) {
     });
     const Breakdown b = time_stages(options);
     std::printf("%-8s %-7s %9zu %7d %7zu %8.2f %10.1f %10.0f %8.1f %8.1f %8.1f %8.1f\n", preset.c_str(), sensor.c_str(),
-                b.triangles, n, frames, build, double(frames) / run, b.points, b.cast, b.cast_cpu, b.write, b.write_cpu);
+                b.triangles, n, frames, build, double(frames) / run, b.points, b.cast, b.cast_cpu, b.write,
+                b.write_cpu);
   }
   std::filesystem::remove_all(output);
   return 0;

@@ -47,8 +47,8 @@ TEST(Factors, FlatWallRisesToAtanOfHeightOverDistanceTimesCosine) {
   const double d = 20.0, h = 30.0, half_length = 200.0;
   const Eigen::Vector3d sensor(5.0, -3.0, 1.8);
   // A thin wall facing the sensor along +x, its top h above the sensor.
-  const std::vector<BuildingBox> wall = {{sensor.x() + d, sensor.y() - half_length, sensor.x() + d + 0.5,
-                                          sensor.y() + half_length, sensor.z() + h}};
+  const std::vector<BuildingBox> wall = {
+      {sensor.x() + d, sensor.y() - half_length, sensor.x() + d + 0.5, sensor.y() + half_length, sensor.z() + h}};
   const std::array<double, 360> e = skyline_elevations(wall, sensor);
   double sum = 0.0;
   for (int k = 0; k < 360; ++k) {

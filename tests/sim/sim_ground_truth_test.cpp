@@ -56,9 +56,15 @@ void expect_static_points_on_surfaces(Preset preset, const std::string& sensor) 
   }
 }
 
-TEST(GroundTruth, StaticPointsLieOnTheCanyonWithoutDistortion) { expect_static_points_on_surfaces(Preset::kCanyon, "hdl32e"); }
-TEST(GroundTruth, StaticPointsLieOnTheViaductsWithoutDistortion) { expect_static_points_on_surfaces(Preset::kViaduct, "hdl64e"); }
-TEST(GroundTruth, StaticPointsLieOnTheOpenCityWithoutDistortion) { expect_static_points_on_surfaces(Preset::kOpen, "vlp16"); }
+TEST(GroundTruth, StaticPointsLieOnTheCanyonWithoutDistortion) {
+  expect_static_points_on_surfaces(Preset::kCanyon, "hdl32e");
+}
+TEST(GroundTruth, StaticPointsLieOnTheViaductsWithoutDistortion) {
+  expect_static_points_on_surfaces(Preset::kViaduct, "hdl64e");
+}
+TEST(GroundTruth, StaticPointsLieOnTheOpenCityWithoutDistortion) {
+  expect_static_points_on_surfaces(Preset::kOpen, "vlp16");
+}
 
 TEST(GroundTruth, DistortedPointsLieOnSurfacesAtTheirOwnFiringTimes) {
   SimulationOptions options;
@@ -70,12 +76,14 @@ TEST(GroundTruth, DistortedPointsLieOnSurfacesAtTheirOwnFiringTimes) {
   const double tolerance = 3.0 * sim.sensor().range_noise_sigma_m + kRounding;
   const Frame frame = sim.simulate_frame(0);
   const double stamp = frame.record.stamp;
-  const Distances own = distances_to_scene(surface, frame, tolerance, [&](float t) { return sim.ego().pose(stamp + t); });
+  const Distances own =
+      distances_to_scene(surface, frame, tolerance, [&](float t) { return sim.ego().pose(stamp + t); });
   const Distances frozen = distances_to_scene(surface, frame, tolerance, [&](float) { return frame.record.pose; });
   const double speed = (sim.ego().pose(stamp + 0.1).translation() - frame.record.pose.translation()).norm() / 0.1;
-  std::printf("ego at %.1f m/s: with the pose at each firing time the farthest static point is %.4f m off, with the "
-              "stamp's pose %zu of %zu points are beyond %.3f m\n",
-              speed, own.worst, frozen.beyond, frozen.static_points, tolerance);
+  std::printf(
+      "ego at %.1f m/s: with the pose at each firing time the farthest static point is %.4f m off, with the "
+      "stamp's pose %zu of %zu points are beyond %.3f m\n",
+      speed, own.worst, frozen.beyond, frozen.static_points, tolerance);
   EXPECT_GT(speed, 3.0);
   EXPECT_EQ(own.beyond, 0u);
   // Ground points slide along the ground, but walls and poles show the motion.

@@ -46,7 +46,8 @@ struct RoomSweep {
 RoomSweep sweep_in_room(const std::string& name) {
   const StaticScene room = test::room_scene(20.0);
   const RayCaster caster(room);
-  const test::ConstantVelocityEgo still(Eigen::Isometry3d::Identity(), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+  const test::ConstantVelocityEgo still(Eigen::Isometry3d::Identity(), Eigen::Vector3d::Zero(),
+                                        Eigen::Vector3d::Zero());
   RoomSweep out{sensor_by_name(name), {}};
   SweepSimulator sweep(out.sensor, caster, still, nullptr, 7, true);
   out.cloud = sweep.simulate(0, 0.0);

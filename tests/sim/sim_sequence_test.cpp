@@ -50,7 +50,8 @@ TEST(Sequence, SimulatedDriveReadsBackAsASequence) {
 
   const auto rows = read_csv(root / "factors.csv");
   ASSERT_EQ(rows.size(), 4u);
-  EXPECT_EQ(rows[0], (std::vector<std::string>{"frame", "stamp", "motion_difference", "moving_share", "mask_elevation_deg"}));
+  EXPECT_EQ(rows[0],
+            (std::vector<std::string>{"frame", "stamp", "motion_difference", "moving_share", "mask_elevation_deg"}));
   for (std::size_t k = 0; k < 3; ++k) {
     EXPECT_NEAR(seq.stamps[k], 0.1 * double(k), 1e-9);
     EXPECT_NEAR(tum.stamps[k], seq.stamps[k], 1e-6);

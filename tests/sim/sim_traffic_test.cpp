@@ -26,7 +26,8 @@ TEST(Traffic, RoutesKeepToTheCarriagewayAndTurn) {
   const PresetParameters preset = preset_parameters(Preset::kCanyon);
   const StreetGrid grid = make_street_grid(preset, 600.0, 3);
   for (uint64_t key = 0; key < 5; ++key) {
-    const Route route = plan_grid_route(grid, {grid.nx() / 2, grid.ny() / 2, int(key % 4), 1, 15.0}, 2000.0, 0.5, true, key);
+    const Route route =
+        plan_grid_route(grid, {grid.nx() / 2, grid.ny() / 2, int(key % 4), 1, 15.0}, 2000.0, 0.5, true, key);
     ASSERT_GE(route.path.length(), 2000.0);
     EXPECT_GE(route.limits.size(), 2u) << "turns";
     EXPECT_GE(route.stops.size(), 5u) << "junctions";

@@ -88,15 +88,16 @@ TEST(VelodyneReference, AzimuthTurnsClockwiseFromForwardAsInTheRealDecode) {
 
   const StaticScene room = test::room_scene(20.0);
   const RayCaster caster(room);
-  const test::ConstantVelocityEgo still(Eigen::Isometry3d::Identity(), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+  const test::ConstantVelocityEgo still(Eigen::Isometry3d::Identity(), Eigen::Vector3d::Zero(),
+                                        Eigen::Vector3d::Zero());
   const SensorModel sensor = hdl32e();
   SweepSimulator sweep(sensor, caster, still, nullptr, 1, true);
   const PointCloud cloud = sweep.simulate(0, 0.0);
   EXPECT_LT(std::abs(angle(cloud.points.front().x, cloud.points.front().y)), 0.1) << "starts facing forward";
   int sim_clockwise = 0, sim_steps = 0;
   for (std::size_t n = 1000; n + 1000 < cloud.size(); n += 997) {
-    const double step = std::remainder(angle(cloud.points[n + 200].x, cloud.points[n + 200].y) -
-                                           angle(cloud.points[n].x, cloud.points[n].y), 360.0);
+    const double step = std::remainder(
+        angle(cloud.points[n + 200].x, cloud.points[n + 200].y) - angle(cloud.points[n].x, cloud.points[n].y), 360.0);
     sim_clockwise += step < 0 ? 1 : 0;
     ++sim_steps;
   }
@@ -124,7 +125,8 @@ TEST(VelodyneReference, FiringTimesMatchTheRealDecode) {
     worst_slip = std::max(worst_slip, std::abs(real - model));
     ++compared;
   }
-  std::printf("%zu real firings: largest difference from the model's firing offset %.3f us\n", compared, worst_slip * 1e6);
+  std::printf("%zu real firings: largest difference from the model's firing offset %.3f us\n", compared,
+              worst_slip * 1e6);
   EXPECT_GT(compared, 30000u);
   EXPECT_LE(worst_slip, 0.6e-6) << "seconds";
   // Between blocks of one packet: one firing sequence, 46.08 us.

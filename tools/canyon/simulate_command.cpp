@@ -44,7 +44,8 @@ int run(const SimulateOptions& o) {
 
 Command add_simulate_command(CLI::App& app) {
   auto o = std::make_shared<SimulateOptions>();
-  CLI::App* sub = app.add_subcommand("simulate", "simulate a LiDAR drive through a generated city, with exact ground truth");
+  CLI::App* sub =
+      app.add_subcommand("simulate", "simulate a LiDAR drive through a generated city, with exact ground truth");
   sub->add_option("--preset", o->preset, "open, canyon, corridor or viaduct")
       ->check(CLI::IsMember({"open", "canyon", "corridor", "viaduct"}))
       ->capture_default_str();

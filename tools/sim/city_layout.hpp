@@ -12,7 +12,7 @@ namespace canyon::sim {
 enum class Axis { kX, kY };  // the direction a street runs
 
 struct Block {
-  int i = 0, j = 0;                     // between x_lines[i], x_lines[i+1] and y_lines[j], y_lines[j+1]
+  int i = 0, j = 0;                       // between x_lines[i], x_lines[i+1] and y_lines[j], y_lines[j+1]
   double x0 = 0, y0 = 0, x1 = 0, y1 = 0;  // kerb lines
 };
 

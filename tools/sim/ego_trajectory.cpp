@@ -36,9 +36,8 @@ Eigen::Vector3d InterpolatedEgo::tangent(std::size_t i) const {
 
 Eigen::Isometry3d InterpolatedEgo::pose(double t) const {
   const auto& stamps = samples_.stamps;
-  const std::size_t i =
-      std::size_t(std::clamp<std::ptrdiff_t>(std::upper_bound(stamps.begin(), stamps.end(), t) - stamps.begin() - 1, 0,
-                                             std::ptrdiff_t(stamps.size()) - 2));
+  const std::size_t i = std::size_t(std::clamp<std::ptrdiff_t>(
+      std::upper_bound(stamps.begin(), stamps.end(), t) - stamps.begin() - 1, 0, std::ptrdiff_t(stamps.size()) - 2));
   const double h = stamps[i + 1] - stamps[i];
   const double u = std::clamp((t - stamps[i]) / h, 0.0, 1.0);
   const Eigen::Isometry3d& A = samples_.poses[i];

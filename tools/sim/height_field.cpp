@@ -49,8 +49,8 @@ Eigen::Vector2d HeightField::gradient(double x, double y) const {
 }
 
 double HeightField::lowest_under(double x0, double y0, double x1, double y1) const {
-  return std::min({height(x0, y0), height(x1, y0), height(x0, y1), height(x1, y1),
-                   height(0.5 * (x0 + x1), 0.5 * (y0 + y1))});
+  return std::min(
+      {height(x0, y0), height(x1, y0), height(x0, y1), height(x1, y1), height(0.5 * (x0 + x1), 0.5 * (y0 + y1))});
 }
 
 std::vector<double> HeightField::cuts(double a, double b, double origin) const {

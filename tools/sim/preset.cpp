@@ -14,10 +14,14 @@ Preset preset_by_name(const std::string& name) {
 
 std::string preset_name(Preset preset) {
   switch (preset) {
-    case Preset::kOpen: return "open";
-    case Preset::kCanyon: return "canyon";
-    case Preset::kCorridor: return "corridor";
-    case Preset::kViaduct: return "viaduct";
+    case Preset::kOpen:
+      return "open";
+    case Preset::kCanyon:
+      return "canyon";
+    case Preset::kCorridor:
+      return "corridor";
+    case Preset::kViaduct:
+      return "viaduct";
   }
   return "open";
 }

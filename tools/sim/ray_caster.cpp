@@ -16,7 +16,8 @@ RTCScene as_scene(void* p) { return static_cast<RTCScene>(p); }
 
 void check(RTCDevice device, const char* what) {
   const RTCError error = rtcGetDeviceError(device);
-  if (error != RTC_ERROR_NONE) throw BackendError(std::string("Embree failed to ") + what + " (error " + std::to_string(int(error)) + ")");
+  if (error != RTC_ERROR_NONE)
+    throw BackendError(std::string("Embree failed to ") + what + " (error " + std::to_string(int(error)) + ")");
 }
 
 }  // namespace
@@ -39,8 +40,10 @@ RayCaster::RayCaster(const StaticScene& scene) {
     auto* indices = static_cast<uint32_t*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
                                                                    3 * sizeof(uint32_t), mesh.triangles.size()));
     check(device, "allocate geometry buffers");
-    for (std::size_t k = 0; k < mesh.vertices.size(); ++k) std::memcpy(vertices + 3 * k, mesh.vertices[k].data(), 3 * sizeof(float));
-    for (std::size_t k = 0; k < mesh.triangles.size(); ++k) std::memcpy(indices + 3 * k, mesh.triangles[k].data(), 3 * sizeof(uint32_t));
+    for (std::size_t k = 0; k < mesh.vertices.size(); ++k)
+      std::memcpy(vertices + 3 * k, mesh.vertices[k].data(), 3 * sizeof(float));
+    for (std::size_t k = 0; k < mesh.triangles.size(); ++k)
+      std::memcpy(indices + 3 * k, mesh.triangles[k].data(), 3 * sizeof(uint32_t));
     rtcCommitGeometry(geometry);
     const unsigned id = rtcAttachGeometry(rtc_scene, geometry);
     rtcReleaseGeometry(geometry);

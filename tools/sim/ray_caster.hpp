@@ -43,8 +43,8 @@ class RayCaster {
     PointLabel label;
     std::vector<float> reflectivity;  // per triangle
   };
-  void* device_ = nullptr;  // RTCDevice
-  void* scene_ = nullptr;   // RTCScene
+  void* device_ = nullptr;                // RTCDevice
+  void* scene_ = nullptr;                 // RTCScene
   std::vector<GeometryInfo> geometries_;  // by Embree geometry id
 };
 

@@ -36,7 +36,9 @@ void RoadPath::push(Piece piece) {
   piece.heading = end_heading_;
   const double l = piece.length;
   switch (piece.kind) {
-    case Kind::kLine: end_ += l * unit(end_heading_); break;
+    case Kind::kLine:
+      end_ += l * unit(end_heading_);
+      break;
     case Kind::kTurn: {
       piece.nodes.push_back(piece.start);
       for (int k = 0; k < kTurnSteps; ++k) {
@@ -47,7 +49,9 @@ void RoadPath::push(Piece piece) {
       end_heading_ += piece.amount;
       break;
     }
-    case Kind::kShift: end_ += l * unit(end_heading_) + piece.amount * left_normal(end_heading_); break;
+    case Kind::kShift:
+      end_ += l * unit(end_heading_) + piece.amount * left_normal(end_heading_);
+      break;
   }
   pieces_.push_back(std::move(piece));
 }
@@ -60,7 +64,8 @@ void RoadPath::add_turn(double corner_distance, double angle) {
   if (angle == 0) return;
   // Where the tangent lines of a unit-length turn meet, along its start direction.
   Eigen::Vector2d end = Eigen::Vector2d::Zero();
-  for (int k = 0; k < kTurnSteps; ++k) end += turn_step(0.0, angle, 1.0, double(k) / kTurnSteps, double(k + 1) / kTurnSteps);
+  for (int k = 0; k < kTurnSteps; ++k)
+    end += turn_step(0.0, angle, 1.0, double(k) / kTurnSteps, double(k + 1) / kTurnSteps);
   const double reach = end.x() - end.y() / std::tan(angle);
   push({Kind::kTurn, {}, 0, 0, corner_distance / reach, angle, {}});
 }
@@ -78,7 +83,8 @@ PathPose RoadPath::sample(double s) const {
   const Piece& p = piece_at(s);
   const double u = std::min(s - p.s0, p.length);
   switch (p.kind) {
-    case Kind::kLine: return {p.start + u * unit(p.heading), p.heading};
+    case Kind::kLine:
+      return {p.start + u * unit(p.heading), p.heading};
     case Kind::kTurn: {
       const int k = std::min(int(u / p.length * kTurnSteps), kTurnSteps - 1);
       const double u0 = p.length * k / kTurnSteps;

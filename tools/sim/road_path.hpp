@@ -40,7 +40,7 @@ class RoadPath {
     double heading;
     double s0;
     double length;
-    double amount;  // turn angle or sideways shift
+    double amount;                       // turn angle or sideways shift
     std::vector<Eigen::Vector2d> nodes;  // turns: positions at equal steps along the piece
   };
   const Piece& piece_at(double s) const;

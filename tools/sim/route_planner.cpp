@@ -35,16 +35,17 @@ double right_turn_corner(const StreetGrid& grid, double offset) {
   // Hug the kerb corner without cutting it.
   return std::clamp(2.5 * (grid.half_width - offset), 4.0, 12.0);
 }
-double left_turn_corner(const StreetGrid& grid, double offset) {
-  return std::max(5.0, grid.half_width + offset - 1.0);
-}
+double left_turn_corner(const StreetGrid& grid, double offset) { return std::max(5.0, grid.half_width + offset - 1.0); }
 
 // Where the straight stretch before a maneuver ends, along the travel direction, from the junction centre.
 double stretch_end(const StreetGrid& grid, Maneuver m, double offset) {
   switch (m) {
-    case Maneuver::kStraight: return grid.half_width;
-    case Maneuver::kRight: return -offset - right_turn_corner(grid, offset);
-    case Maneuver::kLeft: return offset - left_turn_corner(grid, offset);
+    case Maneuver::kStraight:
+      return grid.half_width;
+    case Maneuver::kRight:
+      return -offset - right_turn_corner(grid, offset);
+    case Maneuver::kLeft:
+      return offset - left_turn_corner(grid, offset);
   }
   return 0.0;
 }

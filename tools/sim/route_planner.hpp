@@ -23,10 +23,10 @@ struct SpeedLimit {
 
 struct Route {
   RoadPath path;
-  std::vector<StopLine> stops;        // in order of s
-  std::vector<SpeedLimit> limits;     // turns, in order of s
-  std::vector<double> zone_starts;    // s where each stretch starts ...
-  std::vector<double> zone_factors;   // ... and its share of the cruise speed there
+  std::vector<StopLine> stops;       // in order of s
+  std::vector<SpeedLimit> limits;    // turns, in order of s
+  std::vector<double> zone_starts;   // s where each stretch starts ...
+  std::vector<double> zone_factors;  // ... and its share of the cruise speed there
 };
 
 // Where a route starts: on the street between junction (i, j) and the next one along `heading`

@@ -27,15 +27,16 @@ BodyShape finish(BodyShape shape) {
 
 // Dimensions of typical vehicles: a 4.5 m saloon, a 12 m city bus, a 9.5 m box truck.
 BodyShape car_shape(float reflectivity) {
-  return finish({{part(-2.25f, 2.25f, 0.9f, 0.3f, 1.0f), part(-1.5f, 0.9f, 0.8f, 1.0f, 1.5f)},
-                 PointLabel::kCar, reflectivity});
+  return finish(
+      {{part(-2.25f, 2.25f, 0.9f, 0.3f, 1.0f), part(-1.5f, 0.9f, 0.8f, 1.0f, 1.5f)}, PointLabel::kCar, reflectivity});
 }
 
 BodyShape bus_shape() { return finish({{part(-6.0f, 6.0f, 1.275f, 0.35f, 3.2f)}, PointLabel::kBus, material::kBus}); }
 
 BodyShape truck_shape() {
   return finish({{part(2.45f, 4.75f, 1.25f, 0.5f, 3.0f), part(-4.75f, 2.25f, 1.25f, 0.9f, 3.9f)},
-                 PointLabel::kTruck, material::kTruck});
+                 PointLabel::kTruck,
+                 material::kTruck});
 }
 
 BodyShape pedestrian_shape() {

@@ -26,7 +26,8 @@ void add_road_surface(StaticScene& scene, const CityRequest& r) {
   StaticMesh& mesh = scene.mesh(PointLabel::kGround);
   for (double y = std::floor(b[1] / kTile) * kTile; y < b[3]; y += kTile) {
     for (double x = std::floor(b[0] / kTile) * kTile; x < b[2]; x += kTile) {
-      if (visible(r, x, y, x + kTile, y + kTile)) add_ground_patch(mesh, r.ground, x, y, x + kTile, y + kTile, 0.0, material::kAsphalt);
+      if (visible(r, x, y, x + kTile, y + kTile))
+        add_ground_patch(mesh, r.ground, x, y, x + kTile, y + kTile, 0.0, material::kAsphalt);
     }
   }
 }
@@ -37,8 +38,7 @@ void add_building(StaticScene& scene, const CityRequest& r, double x0, double y0
   const double base = r.ground.lowest_under(x0, y0, x1, y1) - 0.5;
   const double street_level = r.ground.height(0.5 * (x0 + x1), 0.5 * (y0 + y1)) + p.kerb_height;
   // Heights are log-uniform: many low buildings, a few tall ones.
-  const double height =
-      p.building_height_min * std::pow(p.building_height_max / p.building_height_min, rng.uniform());
+  const double height = p.building_height_min * std::pow(p.building_height_max / p.building_height_min, rng.uniform());
   const float facade = float(rng.uniform(material::kFacadeDarkest, material::kFacadeBrightest));
   StaticMesh& mesh = scene.mesh(PointLabel::kBuilding);
   if (rng.chance(p.tower_chance) && height > 25.0) {
@@ -132,8 +132,10 @@ StaticScene build_city(const CityRequest& r) {
     Random rng(hash_key({r.key, 0xb10c, uint64_t(block.i), uint64_t(block.j)}));
     if (!blocked(r, block.x0, block.y0, block.x1, block.y1)) {
       StaticMesh& ground = scene.mesh(PointLabel::kGround);
-      add_ground_patch(ground, r.ground, block.x0, block.y0, block.x1, block.y1, r.preset->kerb_height, material::kPavement);
-      add_ground_skirt(ground, r.ground, block.x0, block.y0, block.x1, block.y1, r.preset->kerb_height, material::kPavement);
+      add_ground_patch(ground, r.ground, block.x0, block.y0, block.x1, block.y1, r.preset->kerb_height,
+                       material::kPavement);
+      add_ground_skirt(ground, r.ground, block.x0, block.y0, block.x1, block.y1, r.preset->kerb_height,
+                       material::kPavement);
     }
     if (r.preset->corridor) {
       add_corridor_walls(scene, r, block);
@@ -160,7 +162,8 @@ HeightField preset_ground(const PresetParameters& p, const Eigen::Vector4d& b, u
     const double along_grade = x * std::cos(grade_direction) + y * std::sin(grade_direction);
     const double along_wave = x * std::cos(wave_direction) + y * std::sin(wave_direction);
     const double across_wave = -x * std::sin(wave_direction) + y * std::cos(wave_direction);
-    return p.grade * along_grade + p.undulation_amplitude * std::sin(k * along_wave + phase) * std::cos(0.7 * k * across_wave);
+    return p.grade * along_grade +
+           p.undulation_amplitude * std::sin(k * along_wave + phase) * std::cos(0.7 * k * across_wave);
   };
   const int nx = int(std::ceil((b[2] - b[0]) / kGroundCell)) + 2, ny = int(std::ceil((b[3] - b[1]) / kGroundCell)) + 2;
   return HeightField({std::floor(b[0] / kGroundCell) * kGroundCell, std::floor(b[1] / kGroundCell) * kGroundCell},

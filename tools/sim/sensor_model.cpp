@@ -23,9 +23,7 @@ void assign_rings(SensorModel& sensor) {
 
 }  // namespace
 
-int SensorModel::sequences_per_sweep() const {
-  return int(std::floor(sweep_period_s() / sequence_period_s + 1e-9));
-}
+int SensorModel::sequences_per_sweep() const { return int(std::floor(sweep_period_s() / sequence_period_s + 1e-9)); }
 
 double SensorModel::detection_range(double apparent_reflectivity) const {
   const double ratio = std::max(apparent_reflectivity, 0.0) / reflectivity_at_max_range;
@@ -42,10 +40,9 @@ SensorModel hdl32e() {
   s.name = "hdl32e";
   // HDL-32E manual: firing order laser 0..31 alternates the lower and upper halves of the fan,
   // -30.67, -9.33, -29.33, -8.00, ... in 4/3-degree steps (the manual's two-decimal table).
-  const double elevations[32] = {-30.67, -9.33, -29.33, -8.00, -28.00, -6.67, -26.67, -5.33,
-                                 -25.33, -4.00, -24.00, -2.67, -22.67, -1.33, -21.33, 0.00,
-                                 -20.00, 1.33,  -18.67, 2.67,  -17.33, 4.00,  -16.00, 5.33,
-                                 -14.67, 6.67,  -13.33, 8.00,  -12.00, 9.33,  -10.67, 10.67};
+  const double elevations[32] = {-30.67, -9.33,  -29.33, -8.00,  -28.00, -6.67,  -26.67, -5.33,  -25.33, -4.00,  -24.00,
+                                 -2.67,  -22.67, -1.33,  -21.33, 0.00,   -20.00, 1.33,   -18.67, 2.67,   -17.33, 4.00,
+                                 -16.00, 5.33,   -14.67, 6.67,   -13.33, 8.00,   -12.00, 9.33,   -10.67, 10.67};
   for (int i = 0; i < 32; ++i) {
     // One full firing cycle every 46.08 us; lasers fire in pairs 1.152 us apart (the Velodyne driver's
     // HDL-32E timing table).
@@ -55,7 +52,7 @@ SensorModel hdl32e() {
   s.min_range_m = 0.4;  // the driver calibration's minimum (velodyne_reference summary.json)
   s.max_range_m = 100.0;
   s.reflectivity_at_max_range = 0.4;  // the data sheet's 80-100 m names no reflectivity: 100 m at 40 %
-  s.range_noise_sigma_m = 0.02;  // data sheet: < 2 cm accuracy
+  s.range_noise_sigma_m = 0.02;       // data sheet: < 2 cm accuracy
   assign_rings(s);
   return s;
 }
@@ -71,9 +68,9 @@ SensorModel vlp16() {
   }
   s.sequence_period_s = 55.296 * kMicro;
   s.min_range_m = 0.4;
-  s.max_range_m = 100.0;  // data sheet: up to 100 m
+  s.max_range_m = 100.0;              // data sheet: up to 100 m
   s.reflectivity_at_max_range = 0.4;  // as the HDL-32E
-  s.range_noise_sigma_m = 0.03;  // data sheet: +-3 cm typical
+  s.range_noise_sigma_m = 0.03;       // data sheet: +-3 cm typical
   assign_rings(s);
   return s;
 }

@@ -13,7 +13,7 @@
 namespace canyon::sim {
 namespace {
 
-constexpr double kGridExtent = 800.0;  // generated drives wander a city this far from the origin
+constexpr double kGridExtent = 800.0;   // generated drives wander a city this far from the origin
 constexpr double kDriveSampling = 5.0;  // metres between the drive's points that decide what gets built
 
 std::vector<Eigen::Vector2d> sample_route(const Route& route) {
@@ -26,7 +26,7 @@ std::vector<Eigen::Vector2d> sample_route(const Route& route) {
 }  // namespace
 
 Simulation::Simulation(const SimulationOptions& options)
-    : options_(options), preset_(preset_parameters(options.preset)), sensor_(sensor_by_name(options.sensor)) {
+    : preset_(preset_parameters(options.preset)), sensor_(sensor_by_name(options.sensor)) {
   const double period = sensor_.sweep_period_s();
   const uint64_t key = hash_key({options.seed, 0xc17e});
   frames_ = options.frames;
@@ -58,8 +58,9 @@ Simulation::Simulation(const SimulationOptions& options)
     grid_ = make_street_grid(preset_, b.cwiseAbs().maxCoeff(), key);
     ego_ = std::move(interpolated);
   } else {
-    const double route_length = (duration + kTrafficWarmUp) * preset_.ego_speed * 1.1 + 200.0;
-    grid_ = make_street_grid(preset_, preset_.corridor ? 0.5 * route_length + 300.0 : kGridExtent, key);
+    // A corridor is one street long enough for the whole drive.
+    const double extent = preset_.corridor ? 0.5 * ego_route_length(preset_, duration) + 300.0 : kGridExtent;
+    grid_ = make_street_grid(preset_, extent, key);
     ego = ego_agent(preset_, grid_, duration, hash_key({key, 0xe90}));
     drive_points = sample_route(ego.route);
   }
@@ -85,7 +86,8 @@ Simulation::Simulation(const SimulationOptions& options)
   request.key = hash_key({key, 0x7aff1c});
   std::vector<Agent> agents = populate_traffic(request);
   if (!given) agents.insert(agents.begin(), std::move(ego));
-  traffic_ = std::make_unique<Traffic>(std::move(agents), grid_, scene_.ground, t0_ - kTrafficWarmUp, t0_ + duration + 1.0);
+  traffic_ =
+      std::make_unique<Traffic>(std::move(agents), grid_, scene_.ground, t0_ - kTrafficWarmUp, t0_ + duration + 1.0);
   if (!given) ego_ = std::make_unique<AgentEgo>(*traffic_, 0);
 
   caster_ = std::make_unique<RayCaster>(scene_);

@@ -54,7 +54,6 @@ class Simulation {
   const RayCaster& caster() const { return *caster_; }
 
  private:
-  SimulationOptions options_;
   PresetParameters preset_;
   SensorModel sensor_;
   std::size_t frames_ = 0;

@@ -49,7 +49,8 @@ void add_street_light(StaticScene& scene, const CityRequest& r, const Kerb& kerb
   add_prism(mesh, p.x(), p.y(), z - 0.3, top, 0.1, 8, material::kMetal);
   // The arm reaches 1.5 m over the road.
   const Eigen::Vector2d tip = p + 1.5 * kerb.outward;
-  const Eigen::Vector2d lo = p.cwiseMin(tip) - Eigen::Vector2d(0.08, 0.08), hi = p.cwiseMax(tip) + Eigen::Vector2d(0.08, 0.08);
+  const Eigen::Vector2d lo = p.cwiseMin(tip) - Eigen::Vector2d(0.08, 0.08),
+                        hi = p.cwiseMax(tip) + Eigen::Vector2d(0.08, 0.08);
   add_box(mesh, {lo.x(), lo.y(), top - 0.25}, {hi.x(), hi.y(), top}, material::kMetal);
 }
 
@@ -68,7 +69,8 @@ void add_parked_car(StaticScene& scene, const CityRequest& r, const Kerb& kerb, 
   const double z = r.ground.lowest_under(c.x() - 2.25, c.y() - 2.25, c.x() + 2.25, c.y() + 2.25);
   const auto part = [&](double half_length, double half_width, double z0, double z1, double shift) {
     const Eigen::Vector2d centre = c + shift * kerb.along;
-    const Eigen::Vector2d half = along_x ? Eigen::Vector2d(half_length, half_width) : Eigen::Vector2d(half_width, half_length);
+    const Eigen::Vector2d half =
+        along_x ? Eigen::Vector2d(half_length, half_width) : Eigen::Vector2d(half_width, half_length);
     add_box(scene.mesh(PointLabel::kCar), {centre.x() - half.x(), centre.y() - half.y(), z + z0},
             {centre.x() + half.x(), centre.y() + half.y(), z + z1}, paint);
   };
@@ -87,13 +89,15 @@ void add_street_furniture(StaticScene& scene, const CityRequest& r, const Block&
     const double usable = kerb.length - 2 * kCornerClearance;
     if (usable <= 0) continue;
     if (p.tree_spacing > 0) {
-      for (double u = kCornerClearance + 0.5 * p.tree_spacing; u < kerb.length - kCornerClearance; u += p.tree_spacing) {
+      for (double u = kCornerClearance + 0.5 * p.tree_spacing; u < kerb.length - kCornerClearance;
+           u += p.tree_spacing) {
         const Eigen::Vector2d at = kerb.at(u + rng.uniform(-0.15, 0.15) * p.tree_spacing, 1.8);
         if (!blocked(r, at, 3.0)) add_tree(scene, r, at, rng);
       }
     }
     if (p.pole_spacing > 0) {
-      for (double u = kCornerClearance + 0.25 * p.pole_spacing; u < kerb.length - kCornerClearance; u += p.pole_spacing) {
+      for (double u = kCornerClearance + 0.25 * p.pole_spacing; u < kerb.length - kCornerClearance;
+           u += p.pole_spacing) {
         const Eigen::Vector2d at = kerb.at(u, 0.5);
         if (!blocked(r, at, 1.5)) add_street_light(scene, r, kerb, at);
       }
@@ -102,13 +106,15 @@ void add_street_furniture(StaticScene& scene, const CityRequest& r, const Block&
       constexpr double kSlot = 6.0;
       for (double u = kCornerClearance + 4.0 + 0.5 * kSlot; u < kerb.length - kCornerClearance - 4.0; u += kSlot) {
         const bool parked = rng.chance(p.parked_car_chance);
-        if (parked && !blocked(r, kerb.at(u, -0.5 * r.grid->parking_width), 2.5)) add_parked_car(scene, r, kerb, u, rng);
+        if (parked && !blocked(r, kerb.at(u, -0.5 * r.grid->parking_width), 2.5))
+          add_parked_car(scene, r, kerb, u, rng);
       }
     }
   }
   const double inset = 1.0;
-  for (const Eigen::Vector2d& corner : {Eigen::Vector2d(block.x0 + inset, block.y0 + inset), Eigen::Vector2d(block.x1 - inset, block.y0 + inset),
-                                       Eigen::Vector2d(block.x0 + inset, block.y1 - inset), Eigen::Vector2d(block.x1 - inset, block.y1 - inset)}) {
+  for (const Eigen::Vector2d& corner :
+       {Eigen::Vector2d(block.x0 + inset, block.y0 + inset), Eigen::Vector2d(block.x1 - inset, block.y0 + inset),
+        Eigen::Vector2d(block.x0 + inset, block.y1 - inset), Eigen::Vector2d(block.x1 - inset, block.y1 - inset)}) {
     if (!blocked(r, corner, 0.5)) add_traffic_light(scene, r, corner);
   }
 }

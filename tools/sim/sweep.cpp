@@ -34,7 +34,12 @@ double distance_to_segment(const Eigen::Vector3d& p, const Eigen::Vector3d& a, c
 
 SweepSimulator::SweepSimulator(const SensorModel& sensor, const RayCaster& caster, const EgoTrajectory& ego,
                                const Traffic* traffic, uint64_t seed, bool distortion)
-    : sensor_(sensor), caster_(caster), ego_(ego), traffic_(traffic), seed_(seed), distortion_(distortion),
+    : sensor_(sensor),
+      caster_(caster),
+      ego_(ego),
+      traffic_(traffic),
+      seed_(seed),
+      distortion_(distortion),
       sequences_(sensor.sequences_per_sweep()) {
   const int lasers = int(sensor.lasers.size());
   if (lasers == 0 || lasers > kMaxLasers) {
@@ -52,7 +57,7 @@ SweepSimulator::SweepSimulator(const SensorModel& sensor, const RayCaster& caste
 }
 
 SweepSimulator::MovingCandidates SweepSimulator::moving_candidates(const Eigen::Isometry3d& first,
-                                                                  const Eigen::Isometry3d& last, double stamp) const {
+                                                                   const Eigen::Isometry3d& last, double stamp) const {
   MovingCandidates out;
   if (!traffic_) return out;
   const double end = distortion_ ? stamp + sequences_ * sensor_.sequence_period_s : stamp;
@@ -75,10 +80,13 @@ SweepSimulator::MovingCandidates SweepSimulator::moving_candidates(const Eigen::
     const Eigen::Vector3d local = first.inverse() * centre;
     const double horizontal = std::hypot(local.x(), local.y());
     double half_width = M_PI;
-    if (horizontal - travel > radius + travel) half_width = std::asin((radius + travel) / (horizontal - travel)) + turn + 0.01;
+    if (horizontal - travel > radius + travel)
+      half_width = std::asin((radius + travel) / (horizontal - travel)) + turn + 0.01;
     const double middle = std::atan2(-local.y(), local.x()) * 180.0 / M_PI;
-    const int lo = int(std::floor(middle - half_width * 180.0 / M_PI)), hi = int(std::floor(middle + half_width * 180.0 / M_PI));
-    for (int degree = lo; degree <= std::min(hi, lo + 359); ++degree) out.by_azimuth[((degree % 360) + 360) % 360].push_back(index);
+    const int lo = int(std::floor(middle - half_width * 180.0 / M_PI)),
+              hi = int(std::floor(middle + half_width * 180.0 / M_PI));
+    for (int degree = lo; degree <= std::min(hi, lo + 359); ++degree)
+      out.by_azimuth[((degree % 360) + 360) % 360].push_back(index);
   }
   return out;
 }
@@ -120,7 +128,8 @@ void SweepSimulator::fire_sequence(int q, uint64_t frame, double stamp, const Ei
     const Eigen::Vector3d rel = c.centre - o;
     // 0.01 rad covers the spread of the lasers' azimuths within one sequence (< 0.2 degrees).
     const double margin = c.radius + 0.01 * rel.norm() + v.norm() * period + 0.1;
-    if (std::abs(rel.dot(fan_normal)) < margin && rel.dot(fan_forward) > -margin) placed.push_back(place(c, t_sequence));
+    if (std::abs(rel.dot(fan_normal)) < margin && rel.dot(fan_forward) > -margin)
+      placed.push_back(place(c, t_sequence));
   }
 
   WorldRay rays[kMaxLasers];

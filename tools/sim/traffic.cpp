@@ -14,14 +14,12 @@ constexpr double kHardestBraking = 8.0;
 constexpr double kStopBraking = 4.0;  // beyond this a driver runs the amber
 constexpr double kHeadway = 1.4;      // s
 constexpr double kStandstillGap = 2.0;
-constexpr double kLookAhead = 60.0;    // m: farthest leader considered
+constexpr double kLookAhead = 60.0;     // m: farthest leader considered
 constexpr double kLaneHalfWidth = 1.6;  // a leader's centre is this close to our line
-constexpr double kCell = 20.0;         // spatial hash cell
-constexpr double kStep = 0.1;          // s; the IDM is stable far beyond this
+constexpr double kCell = 20.0;          // spatial hash cell
+constexpr double kStep = 0.1;           // s; the IDM is stable far beyond this
 
-double max_acceleration(const Agent& agent) {
-  return agent.body.label == PointLabel::kCar || agent.ego ? 1.4 : 1.0;
-}
+double max_acceleration(const Agent& agent) { return agent.body.label == PointLabel::kCar || agent.ego ? 1.4 : 1.0; }
 
 struct Obstacle {
   double gap;
@@ -79,7 +77,8 @@ double MotionTable::v_at(double t) const {
   return v[k] + a[k] * tau;
 }
 
-Eigen::Isometry3d ground_frame(const HeightField& ground, const Eigen::Vector2d& position, double heading, double lift) {
+Eigen::Isometry3d ground_frame(const HeightField& ground, const Eigen::Vector2d& position, double heading,
+                               double lift) {
   const Eigen::Vector2d g = ground.gradient(position.x(), position.y());
   const double c = std::cos(heading), s = std::sin(heading);
   const Eigen::Vector3d forward(c, s, g.x() * c + g.y() * s);
@@ -161,11 +160,13 @@ void Traffic::simulate(const StreetGrid& grid, double t_begin, double t_end) {
         }
       }
       // A red light ahead that we can still stop for.
-      while (next_stop[k] < route.stops.size() && route.stops[next_stop[k]].s < s[k] + half_length - 0.5) ++next_stop[k];
+      while (next_stop[k] < route.stops.size() && route.stops[next_stop[k]].s < s[k] + half_length - 0.5)
+        ++next_stop[k];
       if (next_stop[k] < route.stops.size()) {
         const StopLine& stop = route.stops[next_stop[k]];
         const double gap = stop.s - s[k] - half_length;
-        if (gap < 100.0 && !grid.green(stop.i, stop.j, stop.axis, t) && v[k] * v[k] <= 2.0 * kStopBraking * std::max(gap, 0.01)) {
+        if (gap < 100.0 && !grid.green(stop.i, stop.j, stop.axis, t) &&
+            v[k] * v[k] <= 2.0 * kStopBraking * std::max(gap, 0.01)) {
           consider(gap, 0.0);
         }
       }

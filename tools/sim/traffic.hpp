@@ -35,8 +35,7 @@ struct MotionTable {
 class Traffic {
  public:
   // Simulates every agent from t_begin to t_end (seconds); lights are read from `grid`.
-  Traffic(std::vector<Agent> agents, const StreetGrid& grid, const HeightField& ground, double t_begin,
-          double t_end);
+  Traffic(std::vector<Agent> agents, const StreetGrid& grid, const HeightField& ground, double t_begin, double t_end);
 
   std::size_t size() const { return agents_.size(); }
   const Agent& agent(std::size_t k) const { return agents_[k]; }

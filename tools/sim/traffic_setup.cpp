@@ -114,6 +114,10 @@ std::vector<Agent> populate_traffic(const TrafficRequest& r) {
   return agents;
 }
 
+double ego_route_length(const PresetParameters& preset, double duration) {
+  return (duration + kTrafficWarmUp) * preset.ego_speed * 1.1 + 200.0;
+}
+
 Agent ego_agent(const PresetParameters& preset, const StreetGrid& grid, double duration, uint64_t key) {
   int i = 0, j = 0;
   for (int k = 0; k < grid.nx(); ++k) {
@@ -127,9 +131,9 @@ Agent ego_agent(const PresetParameters& preset, const StreetGrid& grid, double d
   ego.ego = true;
   ego.body = car_shape(material::kPaintDarkest);
   ego.cruise_speed = preset.ego_speed;
-  const double length = (duration + kTrafficWarmUp) * preset.ego_speed * 1.1 + 200.0;
   const RouteStart start{i, j, 0, grid.lanes_per_direction - 1, grid.half_width + 15.0};
-  ego.route = plan_grid_route(grid, start, length, preset.lane_change_chance, !preset.corridor, key);
+  ego.route = plan_grid_route(grid, start, ego_route_length(preset, duration), preset.lane_change_chance,
+                              !preset.corridor, key);
   return ego;
 }
 

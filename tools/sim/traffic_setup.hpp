@@ -17,12 +17,15 @@ struct TrafficRequest {
   const PresetParameters* preset = nullptr;
   const StreetGrid* grid = nullptr;
   const PathNeighbourhood* drive = nullptr;
-  double duration = 0.0;                       // seconds every route must last after the warm-up
-  Eigen::Vector2d keep_free = {1e9, 1e9};      // no vehicle starts within 20 m of here (the ego)
+  double duration = 0.0;                   // seconds every route must last after the warm-up
+  Eigen::Vector2d keep_free = {1e9, 1e9};  // no vehicle starts within 20 m of here (the ego)
   uint64_t key = 0;
 };
 
 std::vector<Agent> populate_traffic(const TrafficRequest& request);
+
+// How far the ego's route must reach for a drive of `duration` seconds (after the warm-up).
+double ego_route_length(const PresetParameters& preset, double duration);
 
 // The ego's route: from the street through the origin, heading +x in the kerb-side lane (a corridor:
 // straight along its one street from the west end).

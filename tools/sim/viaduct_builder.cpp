@@ -9,7 +9,7 @@
 namespace canyon::sim {
 namespace {
 
-constexpr double kSegment = 10.0;   // decks follow the grades in pieces this long
+constexpr double kSegment = 10.0;  // decks follow the grades in pieces this long
 constexpr double kPillarSpacing = 30.0;
 constexpr double kDeckThickness = 1.2;
 
@@ -53,7 +53,8 @@ void add_deck(StaticScene& scene, const CityRequest& r, Axis axis, double line, 
   }
   for (double s = std::ceil(from / kPillarSpacing) * kPillarSpacing; s < to; s += kPillarSpacing) {
     const Eigen::Vector2d at = axis == Axis::kX ? Eigen::Vector2d(s, line) : Eigen::Vector2d(line, s);
-    if (in_junction(crossings, s, grid.half_width) || r.drive->distance_to(at, kVisibleRadius) >= kVisibleRadius) continue;
+    if (in_junction(crossings, s, grid.half_width) || r.drive->distance_to(at, kVisibleRadius) >= kVisibleRadius)
+      continue;
     if (r.keep_clear && r.keep_clear->distance_to(at, r.clearance) < r.clearance) continue;
     add_slab(mesh, r.ground, axis, line, s - 0.6, s + 0.6, -0.6, 0.6, -0.3, level - kDeckThickness);
   }
