@@ -28,9 +28,9 @@ if [[ "$what" == tests || "$what" == all ]]; then
 fi
 if [[ "$what" == bench || "$what" == all ]]; then
   timeout 150 "$bin/bench_cuda" "$CANYON_DATA" --frames "$frames" --cpu-frames 20 --out "$out/bench.md" || status=1
-  # An earlier build carried beside it (bench_cuda_v1) is timed on the same card for comparison.
-  if [[ -x "$bin/bench_cuda_v1" ]]; then
-    timeout 60 "$bin/bench_cuda_v1" "$CANYON_DATA" --frames 100 --cpu-frames 3 --out "$out/bench_v1.md" >/dev/null ||
+  # An earlier build carried beside it (bench_cuda_previous) is timed on the same card for comparison.
+  if [[ -x "$bin/bench_cuda_previous" ]]; then
+    timeout 60 "$bin/bench_cuda_previous" "$CANYON_DATA" --frames 100 --cpu-frames 3 --out "$out/bench_previous.md" >/dev/null ||
       status=1
   fi
 fi

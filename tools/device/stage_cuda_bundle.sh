@@ -12,7 +12,7 @@ bundle="$repo/device"
 rm -rf "$bundle"
 mkdir -p "$bundle/bin" "$bundle/lib" "$bundle/data/small_gicp_pair" "$bundle/data/kitti_hdl64_seq8"
 binaries=(tests/cuda/test_cuda_host tests/cuda/test_cuda_backend benchmarks/cuda/bench_cuda)
-for extra in tests/registration/test_real_pair tests/registration/test_synthetic_registration; do
+for extra in tests/registration/test_real_pair; do
   [[ -x "$build/$extra" ]] && binaries+=("$extra")
 done
 for b in "${binaries[@]}"; do
@@ -25,7 +25,7 @@ done | sort -u | grep -vE '/(libc|libm|libdl|librt|libpthread|ld-linux[^/]*|libs
   while read -r lib; do cp -L "$lib" "$bundle/lib/"; done
 
 cp -r "$data/fast_gicp_pair" "$bundle/data/"
-cp "$data/small_gicp_pair/T_target_source.txt" "$bundle/data/small_gicp_pair/"
+cp "$data/small_gicp_pair/T_target_source.txt" "$data/small_gicp_pair/"*.ply "$bundle/data/small_gicp_pair/"
 cp -r "$data/kitti_hdl64_seq8/velodyne" "$bundle/data/kitti_hdl64_seq8/"
 chmod -R u+w "$bundle"
 du -sh "$bundle" "$bundle"/*
