@@ -19,7 +19,7 @@ namespace {
 using test::shell;
 namespace fs = std::filesystem;
 
-const char* const kAccuracyColumns[] = {"rpe_t_rmse_m", "rpe_t_mean_m", "rpe_r_rmse_deg", "rpe_r_mean_deg",
+const char* const kAccuracyColumns[] = {"rpe_t_rmse_m", "rpe_t_mean_m", "rpe_r_rmse_deg",  "rpe_r_mean_deg",
                                         "ape_rmse_m",   "ape_mean_m",   "kitti_t_percent", "consistency_m"};
 const char* const kTimingColumns[] = {"max_ms", "min_ms", "mean_ms", "median_ms", "p99_ms", "outliers"};
 
@@ -32,8 +32,10 @@ struct BenchRun {
 const BenchRun& bench_run() {
   static const BenchRun run = [] {
     const fs::path report = canyon::test::temp_dir("bench_report") / "report";
-    return BenchRun{report, shell(test::canyon_program() + " bench --methods gicp,vgicp --backends cpu,cuda --threads 1 "
-                                  "--sequences " + test::short_drive().string() + " -o " + report.string())};
+    return BenchRun{report, shell(test::canyon_program() +
+                                  " bench --methods gicp,vgicp --backends cpu,cuda --threads 1 "
+                                  "--sequences " +
+                                  test::short_drive().string() + " -o " + report.string())};
   }();
   return run;
 }
@@ -117,7 +119,8 @@ TEST_F(BenchMatrix, WorkflowOnTwoCoresGivesTheSameReport) {
   const auto b = test::read_csv(report / "accuracy.csv");
   ASSERT_EQ(a.size(), b.size());
   for (std::size_t i = 0; i < a.size(); ++i) {
-    for (const char* key : {"sequence", "method", "backend", "status", "frames", "ape_alignment"}) EXPECT_EQ(a[i].at(key), b[i].at(key)) << key;
+    for (const char* key : {"sequence", "method", "backend", "status", "frames", "ape_alignment"})
+      EXPECT_EQ(a[i].at(key), b[i].at(key)) << key;
     for (const char* key : kAccuracyColumns) {
       ASSERT_EQ(a[i].at(key).empty(), b[i].at(key).empty()) << key;
       if (!a[i].at(key).empty()) EXPECT_NEAR(std::stod(a[i].at(key)), std::stod(b[i].at(key)), 1e-9) << key;
@@ -169,8 +172,9 @@ TEST_F(BenchMatrix, SlurmProfileDryRunListsTheJobsItWouldSubmit) {
 TEST_F(BenchMatrix, RealScansWithoutGroundTruthGetAConsistencyScore) {
   CANYON_REQUIRE_DATA("fast_gicp_pair");
   const fs::path report = canyon::test::temp_dir("bench_pair") / "report";
-  const test::Output o = shell(test::canyon_program() + " bench --methods gicp --backends cpu --no-figures --sequences " +
-                               (canyon::test::data_dir() / "fast_gicp_pair").string() + " -o " + report.string());
+  const test::Output o =
+      shell(test::canyon_program() + " bench --methods gicp --backends cpu --no-figures --sequences " +
+            (canyon::test::data_dir() / "fast_gicp_pair").string() + " -o " + report.string());
   ASSERT_EQ(o.status, 0) << o.text;
   const auto rows = test::read_csv(report / "accuracy.csv");
   ASSERT_EQ(rows.size(), 1u);

@@ -1,11 +1,12 @@
 // The consistency score of sequences without ground truth: small for the true motion, larger for a wrong one.
+#include "tools/bench/consistency.hpp"
+
 #include <gtest/gtest.h>
 
 #include "core/io/sequence.hpp"
 #include "core/types/error.hpp"
 #include "tests/support/synthetic_sequence.hpp"
 #include "tests/support/test_data.hpp"
-#include "tools/bench/consistency.hpp"
 
 namespace canyon::bench {
 namespace {

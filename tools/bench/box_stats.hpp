@@ -12,9 +12,9 @@ namespace canyon::bench {
 struct BoxStats {
   double q1 = 0, median = 0, q3 = 0;
   double whisker_low = 0, whisker_high = 0;
-  double threshold = 0;         // Q3 + 1.5 IQR
-  std::vector<double> fliers;   // samples outside the whiskers, in sample order
-  std::size_t outliers = 0;     // samples above the threshold
+  double threshold = 0;        // Q3 + 1.5 IQR
+  std::vector<double> fliers;  // samples outside the whiskers, in sample order
+  std::size_t outliers = 0;    // samples above the threshold
 };
 
 // Throws InputError on an empty sample.

@@ -7,10 +7,14 @@ namespace {
 
 using nlohmann::json;
 
-bool has_boxplot(const json& run, const char* name) { return run.contains("boxplots") && run["boxplots"].contains(name); }
+bool has_boxplot(const json& run, const char* name) {
+  return run.contains("boxplots") && run["boxplots"].contains(name);
+}
 
 // Motion difference alone comes from any ground truth; the figure needs a factor the sequence itself records.
-bool has_factors(const json& sequence) { return sequence.contains("factors") && sequence["factors_source"].is_string(); }
+bool has_factors(const json& sequence) {
+  return sequence.contains("factors") && sequence["factors_source"].is_string();
+}
 
 }  // namespace
 
@@ -37,7 +41,8 @@ json plan_figures(const json& sequences) {
     if (ok.empty()) continue;
     const std::string name = file_part(seq["label"].get<std::string>());
     auto add = [&](const std::string& kind, const std::vector<std::size_t>& runs) {
-      figures.push_back({{"file", "figures/" + kind + "_" + name + ".png"}, {"kind", kind}, {"sequence", s}, {"runs", runs}});
+      figures.push_back(
+          {{"file", "figures/" + kind + "_" + name + ".png"}, {"kind", kind}, {"sequence", s}, {"runs", runs}});
     };
     add("trajectory_top", ok);
     add("trajectory_height", ok);
@@ -45,7 +50,8 @@ json plan_figures(const json& sequences) {
     if (scored.empty()) continue;
     add("boxplot_error", scored);
     add("error_vs_time", scored);
-    if (has_factors(seq)) add("error_vs_factors", {scored.begin(), scored.begin() + std::min<std::size_t>(2, scored.size())});
+    if (has_factors(seq))
+      add("error_vs_factors", {scored.begin(), scored.begin() + std::min<std::size_t>(2, scored.size())});
   }
   return figures;
 }

@@ -86,8 +86,8 @@ FrameFactors frame_factors(const Sequence& sequence, const Trajectory& reference
   if (sequence.factors_csv) {
     FactorsTable t = read_factors_csv(*sequence.factors_csv);
     if (t.moving_share.size() < pairs) {
-      throw InputError(sequence.factors_csv->string() + ": " + std::to_string(t.moving_share.size()) +
-                       " rows for " + std::to_string(frames) + " frames");
+      throw InputError(sequence.factors_csv->string() + ": " + std::to_string(t.moving_share.size()) + " rows for " +
+                       std::to_string(frames) + " frames");
     }
     f.moving_share = first(std::move(t.moving_share), pairs);
     f.mask_elevation_deg = first(std::move(t.mask_elevation_deg), pairs);

@@ -60,7 +60,8 @@ void render_figures(const Renderer& r, const std::filesystem::path& report_dir) 
   if (!problem.empty()) throw InputError(problem + "; the tables and summary.json are written, the figures are not");
   const int status = run_program({r.python, r.script.string(), report_dir.string()}, false);
   if (status != 0) {
-    throw InputError(r.script.string() + " failed (exit status " + std::to_string(status) + ") on " + report_dir.string());
+    throw InputError(r.script.string() + " failed (exit status " + std::to_string(status) + ") on " +
+                     report_dir.string());
   }
 }
 

@@ -43,7 +43,8 @@ std::vector<SequenceRuns> group_by_sequence(const std::vector<std::filesystem::p
   for (const auto& dir : dirs) {
     RunFiles run = read_run_files(dir);
     if (!run.summary.contains("sequence")) throw InputError(dir.string() + ": the run names no sequence");
-    std::filesystem::path path = std::filesystem::absolute(run.summary["sequence"].get<std::string>()).lexically_normal();
+    std::filesystem::path path =
+        std::filesystem::absolute(run.summary["sequence"].get<std::string>()).lexically_normal();
     if (!path.has_filename()) path = path.parent_path();
     auto it = std::find_if(groups.begin(), groups.end(), [&](const SequenceRuns& g) { return g.path == path; });
     if (it == groups.end()) {

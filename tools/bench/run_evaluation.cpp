@@ -22,7 +22,8 @@ using nlohmann::json;
 std::optional<Trajectory> ground_truth_of(const Sequence& sequence, std::size_t frames) {
   if (!sequence.ground_truth || sequence.ground_truth->size() < frames) return std::nullopt;
   Trajectory gt;
-  for (std::size_t i = 0; i < frames; ++i) gt.push_back(sequence.ground_truth->stamps[i], sequence.ground_truth->poses[i]);
+  for (std::size_t i = 0; i < frames; ++i)
+    gt.push_back(sequence.ground_truth->stamps[i], sequence.ground_truth->poses[i]);
   return gt;
 }
 
@@ -88,7 +89,8 @@ std::vector<double> against_ground_truth(json& run, const Trajectory& gt, const 
   run["accuracy"] = accuracy;
   const auto t = rpe(gt, est, eval::PoseRelation::kTranslationPart, 1, eval::DeltaUnit::kFrames).errors;
   run["per_frame"]["rpe_translation_m"] = t;
-  run["per_frame"]["rpe_rotation_deg"] = rpe(gt, est, eval::PoseRelation::kAngleDeg, 1, eval::DeltaUnit::kFrames).errors;
+  run["per_frame"]["rpe_rotation_deg"] =
+      rpe(gt, est, eval::PoseRelation::kAngleDeg, 1, eval::DeltaUnit::kFrames).errors;
   const auto mode = report.ape_alignment == "origin" ? eval::AlignmentMode::kOrigin : eval::AlignmentMode::kSe3;
   add_positions(run["per_frame"], eval::align_trajectory(est, gt, mode).aligned);
   run["per_frame"]["distance_m"] = path_distances(gt);
@@ -112,12 +114,8 @@ std::vector<double> without_ground_truth(json& run, const Sequence& sequence, co
 }  // namespace
 
 json describe_sequence(const std::string& label, const Sequence& sequence, std::size_t frames) {
-  json j = {{"label", label},
-            {"path", sequence.root.string()},
-            {"scans", sequence.scans.size()},
-            {"frames", frames},
-            {"ground_truth", false},
-            {"factors_source", nullptr}};
+  json j = {{"label", label},   {"path", sequence.root.string()}, {"scans", sequence.scans.size()},
+            {"frames", frames}, {"ground_truth", false},          {"factors_source", nullptr}};
   const auto gt = ground_truth_of(sequence, frames);
   if (!gt) return j;
   j["ground_truth"] = true;

@@ -47,8 +47,8 @@ std::vector<FrameResult> read_frames_csv(const std::filesystem::path& path) {
     if (line.empty()) continue;
     const std::vector<std::string> c = split(line);
     if (c.size() != header.size()) {
-      throw InputError(path.string() + ":" + std::to_string(row) + ": " + std::to_string(c.size()) + " cells, the header has " +
-                       std::to_string(header.size()));
+      throw InputError(path.string() + ":" + std::to_string(row) + ": " + std::to_string(c.size()) +
+                       " cells, the header has " + std::to_string(header.size()));
     }
     try {
       FrameResult f;
@@ -57,7 +57,8 @@ std::vector<FrameResult> read_frames_csv(const std::filesystem::path& path) {
       f.raw_points = std::stoul(c[col["raw_points"]]);
       f.points = std::stoul(c[col["points"]]);
       std::array<double, kStageNames.size()> t;
-      for (std::size_t s = 0; s < kStageNames.size(); ++s) t[s] = std::stod(c[col[std::string(kStageNames[s]) + "_ms"]]);
+      for (std::size_t s = 0; s < kStageNames.size(); ++s)
+        t[s] = std::stod(c[col[std::string(kStageNames[s]) + "_ms"]]);
       f.times = {t[0], t[1], t[2], t[3], t[4], t[5]};
       f.registration.iterations = std::stoi(c[col["iterations"]]);
       f.registration.converged = c[col["converged"]] == "1";

@@ -19,7 +19,7 @@ inline constexpr const char* kFailedRunFile = "failed.json";
 
 struct RunFiles {
   std::filesystem::path dir;
-  nlohmann::json summary;           // summary.json, or failed.json's content when there is no summary
+  nlohmann::json summary;  // summary.json, or failed.json's content when there is no summary
   bool failed = false;
   Trajectory trajectory;            // poses_kitti.txt (exact digits), stamped from frames.csv
   std::vector<FrameResult> frames;  // frames.csv: index, stamp, point counts, stage times, iterations, converged

@@ -26,7 +26,9 @@ std::string number(const json& j, std::initializer_list<const char*> path, const
   return buffer;
 }
 
-std::string text(const json& j, const char* key) { return j.contains(key) && j[key].is_string() ? j[key].get<std::string>() : ""; }
+std::string text(const json& j, const char* key) {
+  return j.contains(key) && j[key].is_string() ? j[key].get<std::string>() : "";
+}
 
 std::string markdown_row(const std::vector<std::string>& cells) {
   std::string row = "|";
@@ -85,14 +87,19 @@ const AccuracyColumns kMarkdownFormat{"%.4f", "%.4f", "%.3f"};
 void write_csvs(const std::filesystem::path& dir, const json& summary) {
   std::ofstream accuracy(dir / "accuracy.csv"), timing(dir / "timing.csv");
   if (!accuracy || !timing) throw InputError("cannot write the CSV tables in " + dir.string());
-  accuracy << "sequence,method,backend,status,frames,unconverged_frames,rpe_t_rmse_m,rpe_t_mean_m,rpe_r_rmse_deg,"
-              "rpe_r_mean_deg,rpe_dm_t_rmse_m,rpe_dm_t_mean_m,rpe_dm_r_rmse_deg,rpe_dm_r_mean_deg,ape_rmse_m,ape_mean_m,"
-              "ape_alignment,kitti_t_percent,kitti_r_deg_per_100m,consistency_m\n";
+  accuracy
+      << "sequence,method,backend,status,frames,unconverged_frames,rpe_t_rmse_m,rpe_t_mean_m,rpe_r_rmse_deg,"
+         "rpe_r_mean_deg,rpe_dm_t_rmse_m,rpe_dm_t_mean_m,rpe_dm_r_rmse_deg,rpe_dm_r_mean_deg,ape_rmse_m,ape_mean_m,"
+         "ape_alignment,kitti_t_percent,kitti_r_deg_per_100m,consistency_m\n";
   timing << "sequence,method,backend,stage,max_ms,min_ms,mean_ms,median_ms,p99_ms,outliers\n";
   for (const json& seq : summary["sequences"]) {
     for (const json& run : seq["runs"]) {
-      std::vector<std::string> cells = {seq["label"], run["method"], run["backend"], run["status"],
-                                        number(run, {"frames"}, "%.0f"), number(run, {"unconverged_frames"}, "%.0f")};
+      std::vector<std::string> cells = {seq["label"],
+                                        run["method"],
+                                        run["backend"],
+                                        run["status"],
+                                        number(run, {"frames"}, "%.0f"),
+                                        number(run, {"unconverged_frames"}, "%.0f")};
       for (auto& c : accuracy_cells(run, kCsvFormat, true)) cells.push_back(c);
       cells.push_back(number(run, {"consistency", "mean_m"}, "%.15g"));
       accuracy << csv_row(cells);
@@ -110,7 +117,8 @@ std::string accuracy_table(const json& seq, bool with_delta_meters, double delta
   const bool gt = seq["ground_truth"].get<bool>();
   std::vector<std::string> header = {"method", "backend", "frames", "unconverged"};
   if (gt) {
-    for (const char* h : {"RPE t RMSE [m]", "RPE t mean [m]", "RPE r RMSE [deg]", "RPE r mean [deg]"}) header.push_back(h);
+    for (const char* h : {"RPE t RMSE [m]", "RPE t mean [m]", "RPE r RMSE [deg]", "RPE r mean [deg]"})
+      header.push_back(h);
     if (with_delta_meters) {
       char d[32];
       std::snprintf(d, sizeof d, "%g m", delta_meters);
@@ -171,7 +179,8 @@ std::string figure_links(const json& summary, std::size_t sequence) {
   std::string out;
   for (const json& f : summary["figures"]) {
     if (f["sequence"].get<std::size_t>() != sequence) continue;
-    out += "- " + f["kind"].get<std::string>() + ": [" + f["file"].get<std::string>() + "](" + f["file"].get<std::string>() + ")\n";
+    out += "- " + f["kind"].get<std::string>() + ": [" + f["file"].get<std::string>() + "](" +
+           f["file"].get<std::string>() + ")\n";
   }
   return out.empty() ? out : "Figures:\n\n" + out + "\n";
 }
@@ -184,11 +193,12 @@ void write_markdown(const std::filesystem::path& dir, const json& summary) {
                    summary["canyon"]["git_revision"].get<std::string>() + ").\n\n";
   md += "RPE: evo's definition over consecutive frame pairs (delta 1 frame)";
   if (with_dm) md += number(p["rpe"], {"delta_meters"}, " and over pairs %g m of path apart");
-  md += "; translation in m, rotation in degrees. APE: translation after SE(3) Umeyama alignment (`origin`: a "
-        "straight drive, aligned at the first pose). KITTI: the devkit's drift over 100-800 m segments, on drives of "
-        "100 m or more. Consistency (no ground truth): the mean over frames of the median distance from scan k+1's "
-        "points (0.25 m leaf) moved into scan k by the estimate to scan k's nearest point. Time: ms per frame from a "
-        "monotonic clock; outliers are frames above Q3 + 1.5 IQR.\n\n";
+  md +=
+      "; translation in m, rotation in degrees. APE: translation after SE(3) Umeyama alignment (`origin`: a "
+      "straight drive, aligned at the first pose). KITTI: the devkit's drift over 100-800 m segments, on drives of "
+      "100 m or more. Consistency (no ground truth): the mean over frames of the median distance from scan k+1's "
+      "points (0.25 m leaf) moved into scan k by the estimate to scan k's nearest point. Time: ms per frame from a "
+      "monotonic clock; outliers are frames above Q3 + 1.5 IQR.\n\n";
   for (std::size_t s = 0; s < summary["sequences"].size(); ++s) {
     const json& seq = summary["sequences"][s];
     md += sequence_heading(seq) + accuracy_table(seq, with_dm, dm) + "\nTime per frame [ms]:\n\n" + timing_table(seq) +

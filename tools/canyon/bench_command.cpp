@@ -40,8 +40,8 @@ void report(const bench::ReportOptions& options) {
   bench::write_report(options, [](std::size_t done, std::size_t total, const std::filesystem::path& dir) {
     std::fprintf(stderr, "bench report: %zu/%zu runs evaluated (%s)\n", done, total, dir.string().c_str());
   });
-  std::fprintf(stderr, "bench report: %s/tables.md, accuracy.csv, timing.csv, summary.json%s\n", options.output.string().c_str(),
-               options.figures ? ", figures/" : "");
+  std::fprintf(stderr, "bench report: %s/tables.md, accuracy.csv, timing.csv, summary.json%s\n",
+               options.output.string().c_str(), options.figures ? ", figures/" : "");
 }
 
 void print_skipped(const bench::BenchPlan& plan) {
@@ -73,8 +73,8 @@ int run_bench(const BenchOptions& o) {
                           job.backend + " on " + plan.sequences[job.sequence].label,
                       n);
     std::string error;
-    if (!bench::run_job(plan, job, o.output, settings, [&](std::size_t done, std::size_t) { progress.update(done); },
-                        error)) {
+    if (!bench::run_job(
+            plan, job, o.output, settings, [&](std::size_t done, std::size_t) { progress.update(done); }, error)) {
       ++failed;
       std::fprintf(stderr, "\ncanyon bench: run %s failed: %s\n", job.dir.string().c_str(), error.c_str());
     }
@@ -133,7 +133,8 @@ Command add_bench_command(CLI::App& app) {
   sub->add_option("--max-frames", o->max_frames, "stop each run after this many frames (0: all)");
   sub->add_option("--config", o->config, "JSON parameter file for every run (e.g. a run's summary.json parameters)");
 
-  CLI::App* report_cmd = sub->add_subcommand("report", "the report alone, from run directories (runs/SEQ/METHOD/BACKEND)");
+  CLI::App* report_cmd =
+      sub->add_subcommand("report", "the report alone, from run directories (runs/SEQ/METHOD/BACKEND)");
   report_cmd->add_option("runs", o->runs, "run directories written by canyon bench or canyon odometry")->required();
   add_report_options(*report_cmd, *o);
   report_cmd->get_option("-o")->required();
