@@ -78,6 +78,13 @@ FrameResult Odometry::add_frame(const PointCloud& scan, double stamp) {
   r.T_world_frame = T_world_frame;
 
   // map and mapping
+  if (params_.deskew && scan.has_time() && !first) {
+    // The scan was undistorted with the previous frame's motion; before it becomes a target, undistort it
+    // again with its own, just estimated. Otherwise each target carries the last estimate's error and the
+    // next registration inherits it, which diverges on a turning drive.
+    cloud = backend_.downsample(*backend_.upload(deskew(scan, velocity_, last_period_)), params_.downsample);
+    if (method_.needs_covariances) backend_.estimate_covariances(*cloud, params_.covariance);
+  }
   if (params_.scan_to_model) {
     r.times.map = stage.lap();
     if (is_new_keyframe(T_world_frame)) {

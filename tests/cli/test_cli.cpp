@@ -119,6 +119,20 @@ TEST_F(Cli, NanPointsAreDroppedWithAWarning) {
   EXPECT_NE(r.output.find("dropped 2"), std::string::npos) << r.output;
 }
 
+// A simulated open drive with the sweep's motion distortion on: --deskew keeps every frame within 3 cm
+// and 0.1 degrees of the ground truth.
+TEST_F(Cli, DeskewedOdometryOnADistortedDrive) {
+  const auto dir = test::temp_dir("cli_deskew");
+  Result r = run("simulate --preset open --frames 30 --seed 3 -o " + (dir / "drive").string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  r = run("odometry " + (dir / "drive").string() + " --backend cpu --deskew -o " + (dir / "run").string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const nlohmann::json s = nlohmann::json::parse(std::ifstream(dir / "run" / "summary.json"));
+  EXPECT_LT(s["accuracy"]["rpe_translation_m"]["max"].get<double>(), 0.03);
+  EXPECT_LT(s["accuracy"]["rpe_rotation_deg"]["max"].get<double>(), 0.1);
+  EXPECT_TRUE(s["parameters"]["deskew"].get<bool>());
+}
+
 TEST_F(Cli, CudaBackendWithoutGpuIsAClearError) {
   std::string why;
   if (cuda_backend_available(&why)) GTEST_SKIP() << "a GPU is present";
