@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "benchmarks/registration/data_root.hpp"
+#include "benchmarks/registration/steady_heap.hpp"
 #include "benchmarks/registration/timing_summary.hpp"
 #include "core/io/sequence.hpp"
 #include "core/odometry/run_sequence.hpp"
@@ -22,8 +23,14 @@
 namespace canyon::bench {
 namespace {
 
-constexpr int kWarmupRuns = 1;         // the first run also pulls the scans into the page cache
-constexpr double kIdleStageMs = 0.01;  // a stage never above this is one the configuration does not run
+constexpr int kWarmupRuns = 1;  // the first run also pulls the scans into the page cache
+
+// Covariances only for the methods that use them, keyframe mapping only in scan-to-model odometry.
+bool runs_stage(const OdometryParams& params, const std::string& stage) {
+  if (stage == "features") return find_method(params.method).needs_covariances;
+  if (stage == "mapping") return params.scan_to_model;
+  return true;
+}
 
 // One method at one thread count, over all its timed runs.
 struct Configuration {
@@ -86,7 +93,7 @@ int run(int argc, char** argv) {
   for (const Configuration& c : configurations) {
     for (std::size_t s = 0; s < kStageNames.size(); ++s) {
       const TimingSummary t = summarize(c.stage_ms[s]);
-      if (t.max < kIdleStageMs) continue;
+      if (!runs_stage(c.params, kStageNames[s])) continue;
       std::printf("%-6s %3d %-10s %8.2f %8.2f %8.2f\n", c.params.method.c_str(), c.backend->threads(), kStageNames[s],
                   t.median, t.mean, t.max);
     }
@@ -111,6 +118,7 @@ int run(int argc, char** argv) {
 }  // namespace canyon::bench
 
 int main(int argc, char** argv) {
+  canyon::bench::keep_freed_memory();
   try {
     return canyon::bench::run(argc, argv);
   } catch (const std::exception& e) {
