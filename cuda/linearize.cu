@@ -6,7 +6,6 @@
 #include "core/math/voxel_key.hpp"
 #include "cuda/check.hpp"
 #include "cuda/fixed_order_reduce.cuh"
-#include "cuda/warp_grid_search.cuh"
 
 namespace canyon::cuda {
 namespace {
@@ -17,40 +16,23 @@ struct ReduceArgs {
   LinearSystem6* result;
 };
 
-// A warp per source point: the lanes search the grid for its nearest target point together, and lane 0
-// adds the factor. Points the warp search leaves open (a correspondence distance many cells wide) are
-// finished by lane 0 alone, with the same exact rule.
-constexpr int kWarpsPerBlock = kReduceThreads / 32;
-constexpr int kNearestWarpShells = 4;
-
 __global__ void __launch_bounds__(kReduceThreads)
     linearize_nearest_kernel(GridArgs grid, const Vec3f* target_points, const Sym3f* target_covariances,
                              SourceView source, Rigidf T, float max_sq, RobustKernel kernel, ReduceArgs reduce) {
   LinearSystem6 acc;
   clear(acc);
-  const uint32_t i = (blockIdx.x * blockDim.x + threadIdx.x) >> 5;
-  if (i < source.size) {  // the same for the whole warp
-    const GridView view = grid_view(grid);
+  const uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
+  if (i < source.size) {
     const Vec3f p = source.points[i];
-    const Vec3f q = apply(T, p);
-    NeighborList mine;
-    WarpBest best;
-    const bool exact = warp_search_grid(view, q, 1, max_sq, kNearestWarpShells, mine, best);
-    if ((threadIdx.x & 31) == 0) {
-      uint32_t j = best.index;
-      bool found = best.count == 1;
-      if (!exact) {
-        mine.reset(1);
-        search_grid(view, q, max_sq, INT_MAX, mine);
-        found = mine.count == 1;
-        j = mine.index[0];
-      }
-      if (found) {
-        if (source.covariances) {
-          accumulate_gicp_factor(T, p, source.covariances[i], target_points[j], target_covariances[j], kernel, acc);
-        } else {
-          accumulate_point_to_point_factor(T, p, target_points[j], kernel, acc);
-        }
+    NeighborList best;
+    best.reset(1);
+    search_grid(grid_view(grid), apply(T, p), max_sq, INT_MAX, best);
+    if (best.count == 1) {
+      const uint32_t j = best.index[0];
+      if (source.covariances) {
+        accumulate_gicp_factor(T, p, source.covariances[i], target_points[j], target_covariances[j], kernel, acc);
+      } else {
+        accumulate_point_to_point_factor(T, p, target_points[j], kernel, acc);
       }
     }
   }
@@ -77,7 +59,7 @@ __global__ void __launch_bounds__(kReduceThreads)
   reduce_to_host(acc, reduce.partials, reduce.ticket, reduce.result);
 }
 
-unsigned reduce_blocks(std::size_t n, std::size_t per_block) { return unsigned((n + per_block - 1) / per_block); }
+unsigned reduce_blocks(std::size_t n) { return unsigned((n + kReduceThreads - 1) / kReduceThreads); }
 
 ReduceArgs reduce_args(DeviceContext& ctx, unsigned blocks) {
   return ReduceArgs{ctx.reduce_partials(blocks), ctx.reduce_ticket(), &ctx.device_scalars()->system};
@@ -100,7 +82,7 @@ LinearSystem6 linearize_nearest(const std::shared_ptr<DeviceContext>& ctx, const
                                 const Vec3f* target_points, const Sym3f* target_covariances, const SourceView& source,
                                 const Rigidf& T, const CorrespondenceParams& params) {
   if (source.size == 0 || grid.points.size() == 0) return empty_system();
-  const unsigned blocks = reduce_blocks(source.size, kWarpsPerBlock);
+  const unsigned blocks = reduce_blocks(source.size);
   const float max_sq = params.max_distance * params.max_distance;
   linearize_nearest_kernel<<<blocks, kReduceThreads, 0, ctx->stream()>>>(
       grid_args(grid), target_points, target_covariances, source, T, max_sq, params.kernel,
@@ -112,7 +94,7 @@ LinearSystem6 linearize_nearest(const std::shared_ptr<DeviceContext>& ctx, const
 LinearSystem6 linearize_voxels(const std::shared_ptr<DeviceContext>& ctx, const VoxelMapBuffers& map,
                                const SourceView& source, const Rigidf& T, const CorrespondenceParams& params) {
   if (source.size == 0) return empty_system();
-  const unsigned blocks = reduce_blocks(source.size, kReduceThreads);
+  const unsigned blocks = reduce_blocks(source.size);
   linearize_voxels_kernel<<<blocks, kReduceThreads, 0, ctx->stream()>>>(
       CellTableView{map.slots.data(), map.mask}, map.means.data(), map.covariances.data(), 1.0f / map.resolution,
       source, T, make_neighbor_offsets(params.neighbor_voxels), params.kernel, reduce_args(*ctx, blocks));

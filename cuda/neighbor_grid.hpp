@@ -39,8 +39,7 @@ NeighborGrid build_neighbor_grid(const std::shared_ptr<DeviceContext>& ctx, cons
                                  float cell, float radius);
 
 // The cell edge used for a cloud downsampled with `leaf` (0: unknown): four leaves keep the 10 nearest
-// neighbours of most points of a 0.25 m LiDAR cloud within the 27 cells around them, and the nearest
-// target point within the usual 1 m correspondence distance too.
+// neighbours of most points of a 0.25 m LiDAR cloud within the 27 cells around them.
 inline float neighbor_cell_for_leaf(float leaf) { return leaf > 0.0f ? 4.0f * leaf : 0.0f; }
 
 }  // namespace canyon::cuda
