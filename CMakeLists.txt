@@ -68,7 +68,7 @@ if(CANYON_HAVE_CUDA)
 endif()
 
 # The umbrella library: core plus every backend that was built, and the factory that picks one at run time.
-add_library(canyon core/backend/factory.cpp)
+add_library(canyon tools/backends/backend_factory.cpp)
 add_library(canyon::canyon ALIAS canyon)
 target_link_libraries(canyon PUBLIC canyon_core canyon_cpu)
 if(CANYON_HAVE_CUDA)
@@ -76,6 +76,7 @@ if(CANYON_HAVE_CUDA)
   target_compile_definitions(canyon PRIVATE CANYON_HAVE_CUDA=1)
 endif()
 install(TARGETS canyon EXPORT canyonTargets)
+install(FILES tools/backends/backend_factory.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/canyon/tools/backends)
 
 add_subdirectory(tools)
 if(CANYON_BUILD_TESTS)

@@ -74,7 +74,11 @@ std::unique_ptr<BackendTarget> CpuBackend::build_target(const std::vector<Target
   if (params.kind == TargetKind::kVoxelMap) {
     if (!covariances) throw BackendError("cpu backend: a voxel map needs clouds with covariances");
     return std::make_unique<CpuVoxelMapTarget>(
-        build_voxel_map(merge_parts(parts, true), params.voxel_resolution, threads_));
+        build_voxel_map(merge_parts(parts, true), params.voxel_resolution, threads_), false);
+  }
+  if (params.kind == TargetKind::kNdtVoxelMap) {
+    return std::make_unique<CpuVoxelMapTarget>(
+        build_ndt_voxel_map(merge_parts(parts, false), params.voxel_resolution, params.ndt, threads_), true);
   }
   // One cloud taken as it is (scan-to-scan odometry): share its points and the k-d tree of its covariances.
   if (parts.size() == 1 && is_identity(parts[0].T_target_part)) {
@@ -89,17 +93,7 @@ std::unique_ptr<BackendTarget> CpuBackend::build_target(const std::vector<Target
 
 LinearSystem6 CpuBackend::linearize(const BackendTarget& target, const BackendCloud& source,
                                     const Rigidf& T_target_source, const CorrespondenceParams& params) {
-  const PointCloud& src = *as_cpu(source).cloud;
-  const bool needs_cov = params.factor == FactorKind::kGicp;
-  if (needs_cov && !src.has_covariances()) throw BackendError("cpu backend: G-ICP needs source covariances");
-  if (const auto* kd = dynamic_cast<const CpuKdTreeTarget*>(&target)) {
-    if (needs_cov && !kd->cloud->has_covariances()) throw BackendError("cpu backend: G-ICP needs target covariances");
-    return cpu::linearize(*kd, src, T_target_source, params, threads_);
-  }
-  if (const auto* vm = dynamic_cast<const CpuVoxelMapTarget*>(&target)) {
-    return cpu::linearize(*vm, src, T_target_source, params, threads_);
-  }
-  throw BackendError("cpu backend: the target was made by another backend");
+  return cpu::linearize(target, *as_cpu(source).cloud, T_target_source, params, threads_);
 }
 
 }  // namespace canyon::cpu

@@ -29,9 +29,10 @@ class CpuKdTreeTarget final : public BackendTarget {
 
 class CpuVoxelMapTarget final : public BackendTarget {
  public:
-  explicit CpuVoxelMapTarget(GaussianVoxelMap m) : map(std::move(m)) {}
+  CpuVoxelMapTarget(GaussianVoxelMap m, bool n) : map(std::move(m)), ndt(n) {}
   std::size_t size() const override { return map.size(); }
   GaussianVoxelMap map;
+  bool ndt;  // NDT statistics (inverse covariances) rather than VGICP's
 };
 
 }  // namespace canyon::cpu

@@ -1,43 +1,84 @@
 #include "cpu/linearize.hpp"
 
 #include "core/math/gicp_factor.hpp"
+#include "core/math/ndt_factor.hpp"
 #include "core/math/voxel_key.hpp"
+#include "core/types/error.hpp"
 #include "cpu/fixed_chunk_reduce.hpp"
 
 namespace canyon::cpu {
+namespace {
 
-LinearSystem6 linearize(const CpuKdTreeTarget& target, const PointCloud& source, const Rigidf& T,
-                        const CorrespondenceParams& params, int threads) {
-  const float max_sq = params.max_distance * params.max_distance;
-  const bool gicp = params.factor == FactorKind::kGicp;
+// Every source point against its nearest target point within max_distance.
+template <typename Factor>
+LinearSystem6 linearize_nearest(const CpuKdTreeTarget& target, const PointCloud& source, const Rigidf& T,
+                                float max_distance, int threads, Factor factor) {
+  const float max_sq = max_distance * max_distance;
   return fixed_chunk_reduce(int64_t(source.size()), threads, [&](int64_t i, LinearSystem6& acc) {
-    const Vec3f p = source.points[i];
     uint32_t j;
     float d2;
-    if (!target.tree->nearest(apply(T, p), max_sq, j, d2)) return;
-    if (gicp) {
-      accumulate_gicp_factor(T, p, source.covariances[i], target.cloud->points[j], target.cloud->covariances[j],
-                             params.kernel, acc);
-    } else {
-      accumulate_point_to_point_factor(T, p, target.cloud->points[j], params.kernel, acc);
+    if (target.tree->nearest(apply(T, source.points[i]), max_sq, j, d2)) factor(i, j, acc);
+  });
+}
+
+// Every source point against the voxels `search` visits around it (and, with a distance bound, whose means
+// lie within it).
+template <typename Factor>
+LinearSystem6 linearize_voxels(const GaussianVoxelMap& map, const PointCloud& source, const Rigidf& T,
+                               const VoxelSearch& search, int threads, Factor factor) {
+  const float inv = 1.0f / map.resolution;
+  return fixed_chunk_reduce(int64_t(source.size()), threads, [&](int64_t i, LinearSystem6& acc) {
+    const Vec3f moved = apply(T, source.points[i]);
+    const VoxelCoord c = voxel_coord(moved, inv);
+    for (int o = 0; o < search.offsets.count; ++o) {
+      const int64_t v = map.find(voxel_key(c + search.offsets.offset[o]));
+      if (v < 0 || !(squared_norm(moved - map.means[v]) <= search.max_squared_distance)) continue;
+      factor(i, uint32_t(v), acc);
     }
   });
 }
 
-LinearSystem6 linearize(const CpuVoxelMapTarget& target, const PointCloud& source, const Rigidf& T,
+void require_covariances(bool present, const char* what) {
+  if (!present) throw BackendError(std::string("cpu backend: ") + what);
+}
+
+}  // namespace
+
+LinearSystem6 linearize(const BackendTarget& target, const PointCloud& source, const Rigidf& T,
                         const CorrespondenceParams& params, int threads) {
-  const GaussianVoxelMap& map = target.map;
-  const float inv = 1.0f / map.resolution;
-  const NeighborOffsets offsets = make_neighbor_offsets(params.neighbor_voxels);
-  return fixed_chunk_reduce(int64_t(source.size()), threads, [&](int64_t i, LinearSystem6& acc) {
-    const Vec3f p = source.points[i];
-    const VoxelCoord c = voxel_coord(apply(T, p), inv);
-    for (int o = 0; o < offsets.count; ++o) {
-      const int64_t v = map.find(voxel_key(c + offsets.offset[o]));
-      if (v < 0) continue;
-      accumulate_gicp_factor(T, p, source.covariances[i], map.means[v], map.covariances[v], params.kernel, acc);
+  const RobustKernel kernel = params.kernel;
+  if (const auto* kd = dynamic_cast<const CpuKdTreeTarget*>(&target)) {
+    const PointCloud& t = *kd->cloud;
+    if (params.factor == FactorKind::kGicp) {
+      require_covariances(source.has_covariances() && t.has_covariances(), "G-ICP needs source and target covariances");
+      return linearize_nearest(*kd, source, T, params.max_distance, threads, [&](int64_t i, uint32_t j, LinearSystem6& acc) {
+        accumulate_gicp_factor(T, source.points[i], source.covariances[i], t.points[j], t.covariances[j], kernel, acc);
+      });
     }
-  });
+    if (params.factor == FactorKind::kPointToPoint) {
+      return linearize_nearest(*kd, source, T, params.max_distance, threads, [&](int64_t i, uint32_t j, LinearSystem6& acc) {
+        accumulate_point_to_point_factor(T, source.points[i], t.points[j], kernel, acc);
+      });
+    }
+  }
+  if (const auto* vm = dynamic_cast<const CpuVoxelMapTarget*>(&target)) {
+    const GaussianVoxelMap& m = vm->map;
+    const VoxelSearch search = voxel_search(params, m.resolution);
+    if (params.factor == FactorKind::kGicp && !vm->ndt) {
+      require_covariances(source.has_covariances(), "VGICP needs source covariances");
+      return linearize_voxels(m, source, T, search, threads, [&](int64_t i, uint32_t v, LinearSystem6& acc) {
+        accumulate_gicp_factor(T, source.points[i], source.covariances[i], m.means[v], m.covariances[v], kernel, acc);
+      });
+    }
+    if (params.factor == FactorKind::kNdt && vm->ndt) {
+      const EulerDerivatives& dR = params.ndt_derivatives;
+      const NdtScoreConstants c = params.ndt_constants;
+      return linearize_voxels(m, source, T, search, threads, [&](int64_t i, uint32_t v, LinearSystem6& acc) {
+        accumulate_ndt_factor(T, dR, source.points[i], m.means[v], m.covariances[v], c, acc);
+      });
+    }
+  }
+  throw BackendError("cpu backend: no kernel pairs this factor with this target (or the target is another backend's)");
 }
 
 }  // namespace canyon::cpu

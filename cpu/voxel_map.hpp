@@ -1,11 +1,14 @@
 #pragma once
-// The Gaussian voxel map of VGICP: per voxel the mean of its points and the mean of their covariances
-// (Koide et al. 2021, Eq. 4 and 5), in voxel-key order, with a hash from key to voxel for lookups.
+// A voxel map of normal distributions, in voxel-key order, with a hash from key to voxel for lookups.
+// VGICP's: per voxel the mean of its points and the mean of their covariances (Koide et al. 2021, Eq. 4
+// and 5). NDT's: per voxel the mean and the inverse of the points' inflated sample covariance
+// (core/math/ndt_voxel.hpp); voxels the score must skip stay in the arrays with a zero inverse, out of the hash.
 #include <cstdint>
 #include <vector>
 
 #include <tsl/robin_map.h>
 
+#include "core/math/ndt_voxel.hpp"
 #include "core/types/point_cloud.hpp"
 
 namespace canyon::cpu {
@@ -27,7 +30,7 @@ struct GaussianVoxelMap {
   float resolution = 1.0f;
   std::vector<uint64_t> keys;
   std::vector<Vec3f> means;
-  std::vector<Sym3f> covariances;
+  std::vector<Sym3f> covariances;  // VGICP: mean covariance; NDT: inverse covariance
   std::vector<uint32_t> counts;
   tsl::robin_map<uint64_t, uint32_t, VoxelKeyHash> index;
 
@@ -41,5 +44,7 @@ struct GaussianVoxelMap {
 
 // `cloud` must carry covariances.
 GaussianVoxelMap build_voxel_map(const PointCloud& cloud, float resolution, int threads);
+GaussianVoxelMap build_ndt_voxel_map(const PointCloud& cloud, float resolution, const NdtVoxelParams& params,
+                                     int threads);
 
 }  // namespace canyon::cpu

@@ -222,6 +222,14 @@ std::unique_ptr<BackendTarget> CudaBackend::build_target(const std::vector<Targe
                                params.voxel_resolution);
     return out;
   }
+  if (params.kind == TargetKind::kNdtVoxelMap) {
+    const MergedCloud merged = merge_parts(ctx_, device_parts, false);
+    auto out = std::make_unique<CudaVoxelMapTarget>(ctx_);
+    out->map = build_voxel_map(ctx_, merged.points.data(), nullptr, merged.size, radius, params.voxel_resolution,
+                               params.ndt);
+    out->ndt = true;
+    return out;
+  }
   // One cloud taken as it is (scan-to-scan odometry): share its points and its neighbour grid.
   if (parts.size() == 1 && is_identity(parts[0].T_target_part)) {
     const CudaCloud& cloud = as_cuda(*parts[0].cloud, ctx_.get());
@@ -238,28 +246,29 @@ std::unique_ptr<BackendTarget> CudaBackend::build_target(const std::vector<Targe
   return std::make_unique<CudaKdTreeTarget>(ctx_, std::move(data), std::move(grid));
 }
 
+// The one place this backend maps (factor, target) to its kernel.
 LinearSystem6 CudaBackend::linearize(const BackendTarget& target, const BackendCloud& source,
                                      const Rigidf& T_target_source, const CorrespondenceParams& params) {
   ctx_->make_current();
   StageScope stage(*ctx_, "linearize");
   const CloudData& src = *as_cuda(source, ctx_.get()).data;
-  const bool needs_cov = params.factor == FactorKind::kGicp;
-  if (needs_cov && !src.with_covariances) throw BackendError("cuda backend: G-ICP needs source covariances");
-  SourceView view{src.points.data(), needs_cov ? src.covariances.data() : nullptr, src.count};
-  if (const auto* kd = dynamic_cast<const CudaKdTreeTarget*>(&target); kd && kd->ctx == ctx_) {
+  const bool gicp = params.factor == FactorKind::kGicp;
+  if (gicp && !src.with_covariances) throw BackendError("cuda backend: G-ICP and VGICP need source covariances");
+  const SourceView view{src.points.data(), gicp ? src.covariances.data() : nullptr, src.count};
+  const auto* kd = dynamic_cast<const CudaKdTreeTarget*>(&target);
+  if (kd && kd->ctx == ctx_ && (gicp || params.factor == FactorKind::kPointToPoint)) {
     const CloudData& t = *kd->data;
-    if (needs_cov && !t.with_covariances) throw BackendError("cuda backend: G-ICP needs target covariances");
+    if (gicp && !t.with_covariances) throw BackendError("cuda backend: G-ICP needs target covariances");
     return linearize_nearest(ctx_, *kd->grid, t.points.data(), t.covariances.data(), view, T_target_source, params);
   }
-  if (const auto* vm = dynamic_cast<const CudaVoxelMapTarget*>(&target); vm && vm->ctx == ctx_) {
-    if (!src.with_covariances) throw BackendError("cuda backend: VGICP needs source covariances");
-    if (params.neighbor_voxels != 1 && params.neighbor_voxels != 7 && params.neighbor_voxels != 27) {
+  const auto* vm = dynamic_cast<const CudaVoxelMapTarget*>(&target);
+  if (vm && vm->ctx == ctx_ && ((gicp && !vm->ndt) || (params.factor == FactorKind::kNdt && vm->ndt))) {
+    if (gicp && params.neighbor_voxels != 1 && params.neighbor_voxels != 7 && params.neighbor_voxels != 27) {
       throw InputError("neighbour voxels must be 1, 7 or 27, got " + std::to_string(params.neighbor_voxels));
     }
-    view.covariances = src.covariances.data();
     return linearize_voxels(ctx_, vm->map, view, T_target_source, params);
   }
-  throw BackendError("cuda backend: the target was made by another backend");
+  throw BackendError("cuda backend: no kernel pairs this factor with this target (or the target is another backend's)");
 }
 
 std::vector<uint32_t> CudaBackend::knn(const BackendCloud& c, int k) {

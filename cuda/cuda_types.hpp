@@ -55,6 +55,7 @@ class CudaVoxelMapTarget final : public BackendTarget {
 
   std::shared_ptr<DeviceContext> ctx;
   VoxelMapBuffers map;
+  bool ndt = false;  // NDT statistics (inverse covariances) rather than VGICP's
 
  private:
   mutable std::size_t voxels_ = 0;

@@ -3,6 +3,7 @@
 #include <climits>
 
 #include "core/math/gicp_factor.hpp"
+#include "core/math/ndt_factor.hpp"
 #include "core/math/voxel_key.hpp"
 #include "cuda/check.hpp"
 #include "cuda/fixed_order_reduce.cuh"
@@ -39,21 +40,42 @@ __global__ void __launch_bounds__(kReduceThreads)
   reduce_to_host(acc, reduce.partials, reduce.ticket, reduce.result);
 }
 
+// The two factors a voxel map pairs with, as the kernel below calls them for (source point i, voxel v).
+struct GicpVoxelFactor {
+  const Sym3f* source_covariances;
+  RobustKernel kernel;
+  __device__ void operator()(const Rigidf& T, uint32_t i, Vec3f p, Vec3f mean, const Sym3f& cov,
+                             LinearSystem6& acc) const {
+    accumulate_gicp_factor(T, p, source_covariances[i], mean, cov, kernel, acc);
+  }
+};
+
+struct NdtVoxelFactor {
+  EulerDerivatives derivatives;
+  NdtScoreConstants constants;
+  __device__ void operator()(const Rigidf& T, uint32_t, Vec3f p, Vec3f mean, const Sym3f& inverse_cov,
+                             LinearSystem6& acc) const {
+    accumulate_ndt_factor(T, derivatives, p, mean, inverse_cov, constants, acc);
+  }
+};
+
+template <typename Factor>
 __global__ void __launch_bounds__(kReduceThreads)
     linearize_voxels_kernel(CellTableView cells, const Vec3f* means, const Sym3f* covariances, float inv_resolution,
-                            SourceView source, Rigidf T, NeighborOffsets offsets, RobustKernel kernel,
-                            ReduceArgs reduce) {
+                            SourceView source, Rigidf T, VoxelSearch search, Factor factor, ReduceArgs reduce) {
   LinearSystem6 acc;
   clear(acc);
   const uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
   if (i < source.size) {
     const Vec3f p = source.points[i];
-    const Sym3f cov = source.covariances[i];
-    const VoxelCoord c = voxel_coord(apply(T, p), inv_resolution);
-    for (int o = 0; o < offsets.count; ++o) {
+    const Vec3f moved = apply(T, p);
+    const VoxelCoord c = voxel_coord(moved, inv_resolution);
+    for (int o = 0; o < search.offsets.count; ++o) {
       CellRun voxel;
-      if (!find_run(cells, voxel_key(c + offsets.offset[o]), voxel)) continue;
-      accumulate_gicp_factor(T, p, cov, means[voxel.start], covariances[voxel.start], kernel, acc);
+      if (!find_run(cells, voxel_key(c + search.offsets.offset[o]), voxel)) continue;
+      const Vec3f mean = means[voxel.start];
+      if (!(squared_norm(moved - mean) <= search.max_squared_distance)) continue;
+      factor(T, i, p, mean, covariances[voxel.start], acc);
     }
   }
   reduce_to_host(acc, reduce.partials, reduce.ticket, reduce.result);
@@ -95,9 +117,17 @@ LinearSystem6 linearize_voxels(const std::shared_ptr<DeviceContext>& ctx, const 
                                const SourceView& source, const Rigidf& T, const CorrespondenceParams& params) {
   if (source.size == 0) return empty_system();
   const unsigned blocks = reduce_blocks(source.size);
-  linearize_voxels_kernel<<<blocks, kReduceThreads, 0, ctx->stream()>>>(
-      CellTableView{map.slots.data(), map.mask}, map.means.data(), map.covariances.data(), 1.0f / map.resolution,
-      source, T, make_neighbor_offsets(params.neighbor_voxels), params.kernel, reduce_args(*ctx, blocks));
+  const CellTableView cells{map.slots.data(), map.mask};
+  const VoxelSearch search = voxel_search(params, map.resolution);
+  if (params.factor == FactorKind::kNdt) {
+    linearize_voxels_kernel<<<blocks, kReduceThreads, 0, ctx->stream()>>>(
+        cells, map.means.data(), map.covariances.data(), 1.0f / map.resolution, source, T, search,
+        NdtVoxelFactor{params.ndt_derivatives, params.ndt_constants}, reduce_args(*ctx, blocks));
+  } else {
+    linearize_voxels_kernel<<<blocks, kReduceThreads, 0, ctx->stream()>>>(
+        cells, map.means.data(), map.covariances.data(), 1.0f / map.resolution, source, T, search,
+        GicpVoxelFactor{source.covariances, params.kernel}, reduce_args(*ctx, blocks));
+  }
   CANYON_CUDA_CHECK_LAUNCH("linearize_voxels_kernel");
   return finish(*ctx);
 }

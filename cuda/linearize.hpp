@@ -21,7 +21,7 @@ LinearSystem6 linearize_nearest(const std::shared_ptr<DeviceContext>& ctx, const
                                 const Vec3f* target_points, const Sym3f* target_covariances, const SourceView& source,
                                 const Rigidf& T, const CorrespondenceParams& params);
 
-// VGICP against the first params.neighbor_voxels voxels around each moved source point.
+// VGICP (G-ICP factor) or NDT against the voxels voxel_search(params) visits around each moved source point.
 LinearSystem6 linearize_voxels(const std::shared_ptr<DeviceContext>& ctx, const VoxelMapBuffers& map,
                                const SourceView& source, const Rigidf& T, const CorrespondenceParams& params);
 

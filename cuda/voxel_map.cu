@@ -16,11 +16,13 @@ __global__ void voxel_map_keys(const Vec3f* points, uint32_t n, float inv_resolu
   indices[i] = i;
 }
 
-// One thread per voxel, at the first entry of its run (runs are in point order).
+// One thread per voxel, at the first entry of its run (runs are in point order). Without covariances the
+// voxel gets NDT's statistics of its points.
 __global__ void reduce_voxels(const uint64_t* keys, const uint32_t* indices, const uint32_t* heads,
                               const uint32_t* voxel_ids, uint32_t n, const Vec3f* points, const Sym3f* covariances,
-                              float inv_resolution, uint64_t* out_keys, Vec3f* means, Sym3f* out_covariances,
-                              uint32_t* counts, CellSlot* slots, uint32_t mask, uint32_t* voxel_count) {
+                              float inv_resolution, NdtVoxelParams ndt, uint64_t* out_keys, Vec3f* means,
+                              Sym3f* out_covariances, uint32_t* counts, CellSlot* slots, uint32_t mask,
+                              uint32_t* voxel_count) {
   const uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
   if (i >= n) return;
   if (i == n - 1) *voxel_count = voxel_ids[i] + heads[i];
@@ -32,24 +34,33 @@ __global__ void reduce_voxels(const uint64_t* keys, const uint32_t* indices, con
   do {
     const uint32_t s = indices[j];
     sum = sum + cast_v3<double>(points[s]);
-    cov = cov + cast_sym<double>(covariances[s]);
+    if (covariances) {
+      cov = cov + cast_sym<double>(covariances[s]);
+    } else {
+      add_outer_product(cov, points[s]);
+    }
     ++j;
   } while (j < n && keys[j] == key);
   const uint32_t count = j - i;
-  const double w = 1.0 / count;
   const uint32_t v = voxel_ids[i];
   const uint64_t voxel = voxel_key(points[indices[i]], inv_resolution);
   out_keys[v] = voxel;
-  means[v] = cast_v3<float>(w * sum);
-  out_covariances[v] = cast_sym<float>(scaled(cov, w));
   counts[v] = count;
+  if (covariances) {
+    const double w = 1.0 / count;
+    means[v] = cast_v3<float>(w * sum);
+    out_covariances[v] = cast_sym<float>(scaled(cov, w));
+  } else if (!ndt_voxel_distribution(sum, cov, count, ndt, means[v], out_covariances[v])) {
+    return;  // kept in the arrays, out of the table: the score skips it
+  }
   insert_run(slots, mask, voxel, CellRun{v, count});
 }
 
 }  // namespace
 
 VoxelMapBuffers build_voxel_map(const std::shared_ptr<DeviceContext>& ctx, const Vec3f* points,
-                                const Sym3f* covariances, std::size_t n, float radius, float resolution) {
+                                const Sym3f* covariances, std::size_t n, float radius, float resolution,
+                                const NdtVoxelParams& ndt) {
   const cudaStream_t stream = ctx->stream();
   VoxelMapBuffers map;
   map.resolution = resolution;
@@ -79,7 +90,7 @@ VoxelMapBuffers build_voxel_map(const std::shared_ptr<DeviceContext>& ctx, const
   exclusive_sum(ctx, heads.data(), voxel_ids.data(), n);
   reduce_voxels<<<blocks_for(n), kThreads, 0, stream>>>(
       pairs.keys.data(), pairs.indices.data(), heads.data(), voxel_ids.data(), uint32_t(n), points, covariances,
-      inv_resolution, map.keys.data(), map.means.data(), map.covariances.data(), map.counts.data(), map.slots.data(), map.mask,
+      inv_resolution, ndt, map.keys.data(), map.means.data(), map.covariances.data(), map.counts.data(), map.slots.data(), map.mask,
       map.voxel_count.data());
   CANYON_CUDA_CHECK_LAUNCH("reduce_voxels");
   return map;

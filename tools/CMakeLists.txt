@@ -10,6 +10,7 @@ add_executable(canyon_cli
   canyon/eval_command.cpp
   canyon/simulate_command.cpp
   canyon/bench_command.cpp
+  canyon/methods_command.cpp
 )
 target_link_libraries(canyon_cli PRIVATE canyon canyon_sim canyon_bench CLI11::CLI11)
 set_target_properties(canyon_cli PROPERTIES OUTPUT_NAME canyon RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

@@ -1,13 +1,12 @@
 #pragma once
-// Scan-to-scan odometry reduced to what one new frame costs: the raw scan uploaded, downsampled, its
-// covariances, its own target (the next frame's), and its registration against the previous frame's
-// target, ending with the pose on the host. The target is built before the registration so that, once the
-// pose is known, no work of the frame is left on the device.
+// Scan-to-scan odometry reduced to what one new frame costs: core's frame step (the raw scan uploaded,
+// downsampled, its covariances, its registration against the previous frame's target) and its own target
+// for the next frame, in the order the odometry runs them.
 #include <Eigen/Geometry>
 #include <memory>
 
 #include "core/backend/backend.hpp"
-#include "core/odometry/params.hpp"
+#include "core/odometry/frame_step.hpp"
 
 namespace canyon::bench {
 
@@ -23,8 +22,7 @@ class FramePipeline {
   FrameResult add(const PointCloud& raw_scan);
 
  private:
-  Backend& backend_;
-  OdometryParams params_;
+  FrameStep step_;
   std::unique_ptr<BackendTarget> target_;
 };
 

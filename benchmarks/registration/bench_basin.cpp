@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "core/odometry/register_scans.hpp"
+#include "core/odometry/frame_step.hpp"
 #include "core/registration/methods.hpp"
 #include "core/registration/solver.hpp"
 #include "cpu/cpu_backend.hpp"
@@ -82,20 +82,20 @@ std::vector<StartErrorSeries> start_error_series() {
 
 // One method's targets and sources for every pair, prepared once for all its trials.
 struct PreparedPairs {
-  OdometryParams params;
+  RegistrationParams registration;
   std::vector<std::unique_ptr<BackendTarget>> targets;
-  std::vector<PreparedScan> sources;
+  std::vector<std::unique_ptr<BackendCloud>> sources;
 };
 
 PreparedPairs prepare_pairs(Backend& backend, const std::string& method, const std::vector<ScanPair>& pairs) {
+  OdometryParams params;
+  params.method = method;
+  const FrameStep step(backend, params);
   PreparedPairs out;
-  out.params.method = method;
-  const Method& m = find_method(method);
+  out.registration = step.registration();
   for (const ScanPair& p : pairs) {
-    const PreparedScan t = prepare_scan(backend, p.target, out.params);
-    out.targets.push_back(backend.build_target({{t.cloud.get(), to_rigidf(Eigen::Isometry3d::Identity())}},
-                                               TargetParams{m.target, out.params.voxel_resolution}));
-    out.sources.push_back(prepare_scan(backend, p.source, out.params));
+    out.targets.push_back(step.target(*step.run(p.target, nullptr, Eigen::Isometry3d::Identity()).cloud));
+    out.sources.push_back(step.run(p.source, nullptr, Eigen::Isometry3d::Identity()).cloud);
   }
   return out;
 }
@@ -112,8 +112,8 @@ std::vector<double> success_rates(Backend& backend, const PreparedPairs& prepare
       const std::size_t k = std::size_t(t) % pairs.size();
       const Eigen::Isometry3d guess =
           pairs[k].truth * test::random_perturbation(rng, series.starts[s].meters, series.starts[s].degrees);
-      const RegistrationResult r = align(backend, *prepared.targets[k], *prepared.sources[k].cloud, guess,
-                                         correspondence_params(prepared.params), prepared.params.solver);
+      const RegistrationResult r =
+          align(backend, *prepared.targets[k], *prepared.sources[k], guess, prepared.registration);
       const test::PoseError e = test::pose_error(pairs[k].truth, r.T_target_source);
       if (e.translation < kSuccessTranslation && e.rotation_deg < kSuccessRotationDeg) ++successes;
     }

@@ -20,7 +20,6 @@
 #include "benchmarks/registration/timing_summary.hpp"
 #include "core/io/scan_io.hpp"
 #include "core/io/sequence.hpp"
-#include "core/odometry/register_scans.hpp"
 #include "cpu/cpu_backend.hpp"
 #include "tests/support/pose_error.hpp"
 
@@ -77,8 +76,9 @@ PairTiming time_pair(const Pair& pair, const Eigen::Isometry3d& guess, int repea
   OdometryParams params;
   params.method = "gicp";
   cpu::CpuBackend backends[2] = {cpu::CpuBackend(1), cpu::CpuBackend(2)};
-  const std::unique_ptr<BackendTarget> targets[2] = {prepare_target(backends[0], pair.target, params),
-                                                     prepare_target(backends[1], pair.target, params)};
+  const FrameStep steps[2] = {FrameStep(backends[0], params), FrameStep(backends[1], params)};
+  const std::unique_ptr<BackendTarget> targets[2] = {prepare_target(steps[0], pair.target),
+                                                     prepare_target(steps[1], pair.target)};
   PclGicp pcl{PclGicpSettings{}};
   pcl.set_target(xyz_of(pair.target));
   const std::vector<float> source = xyz_of(pair.source);
@@ -89,7 +89,7 @@ PairTiming time_pair(const Pair& pair, const Eigen::Isometry3d& guess, int repea
     const bool timed = r >= kWarmup;
     for (int b = 0; b < 2; ++b) {
       const double cpu_start = thread_cpu_ms();
-      const FrameStep s = run_frame_step(backends[b], *targets[b], pair.source, guess, params);
+      const TimedFrame s = run_frame_step(steps[b], *targets[b], pair.source, guess);
       if (timed && b == 0) canyon_cpu.push_back(thread_cpu_ms() - cpu_start);
       if (timed) canyon_ms[b].push_back(s.times.total);
       out.canyon_T_target_source = s.T_target_source;
@@ -108,7 +108,7 @@ PairTiming time_pair(const Pair& pair, const Eigen::Isometry3d& guess, int repea
   out.pcl_align_ms = summarize(align).median;
   out.pcl_total_ms = summarize(total).median;
   out.pcl_cpu_ms = summarize(pcl_cpu).median;
-  out.canyon_points = prepare_scan(backends[0], pair.source, params).cloud->size();
+  out.canyon_points = steps[0].run(pair.source, nullptr, Eigen::Isometry3d::Identity()).points;
   return out;
 }
 

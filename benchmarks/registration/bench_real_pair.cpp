@@ -1,18 +1,19 @@
 // Per-stage time of one new frame on the real HDL-32E pair (../shared/data/fast_gicp_pair), for every
-// registered method at 1 and 2 threads, beside small_gicp's figures measured on the same kind of 2-core
-// machine (leaf 0.25 m, k = 10, max correspondence 1 m, VGICP voxel 1 m).
+// registered method at 1 and 2 threads (leaf 0.25 m, k = 10, max correspondence 1 m, voxel 1 m), with the
+// pose's distance from relative.txt. Peers run in the same process in bench_pcl (PCL's G-ICP and NDT).
 // Usage: bench_real_pair [DATA_DIR] [REPEATS] [METHOD...]
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <map>
 #include <vector>
 
 #include "benchmarks/registration/frame_step.hpp"
 #include "core/io/scan_io.hpp"
+#include "core/io/trajectory_io.hpp"
 #include "core/registration/methods.hpp"
 #include "cpu/cpu_backend.hpp"
+#include "tests/support/pose_error.hpp"
 
 using namespace canyon;
 
@@ -23,8 +24,6 @@ double median(std::vector<double> v) {
   return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
 }
 
-// small_gicp's ms per new frame on 1 and 2 threads (the brief's bar).
-const std::map<std::string, std::pair<double, double>> kSmallGicp = {{"gicp", {18.0, 12.6}}, {"vgicp", {16.0, 12.6}}};
 
 }  // namespace
 
@@ -36,8 +35,9 @@ int main(int argc, char** argv) {
   const PointCloud source = read_scan(data / "fast_gicp_pair/251371071.pcd");
   std::printf("real HDL-32E pair: %zu and %zu points, %d repeats, median ms per new frame\n", target.size(),
               source.size(), repeats);
-  std::printf("%-6s %3s %10s %8s %8s %8s %8s %6s %12s %8s\n", "method", "thr", "preprocess", "features", "optimize",
-              "map", "total", "iters", "small_gicp", "speedup");
+  const Eigen::Isometry3d reference = read_transform(data / "fast_gicp_pair/relative.txt");
+  std::printf("%-8s %3s %10s %8s %8s %8s %8s %6s %9s %9s\n", "method", "thr", "preprocess", "features", "optimize",
+              "map", "total", "iters", "vs ref cm", "deg");
   std::vector<std::string> only(argv + std::min(argc, 3), argv + argc);
   for (const Method& m : registered_methods()) {
     if (!only.empty() && std::find(only.begin(), only.end(), m.name) == only.end()) continue;
@@ -45,12 +45,14 @@ int main(int argc, char** argv) {
       cpu::CpuBackend backend(threads);
       OdometryParams params;
       params.method = m.name;
-      const auto prepared = bench::prepare_target(backend, target, params);
+      const FrameStep step(backend, params);
+      const auto prepared = bench::prepare_target(step, target);
       std::vector<double> pre, feat, opt, map, total;
       int iterations = 0;
+      Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
       for (int r = 0; r < repeats + 3; ++r) {
-        const bench::FrameStep s =
-            bench::run_frame_step(backend, *prepared, source, Eigen::Isometry3d::Identity(), params);
+        const bench::TimedFrame s = bench::run_frame_step(step, *prepared, source, Eigen::Isometry3d::Identity());
+        pose = s.T_target_source;
         if (r < 3) continue;  // warm-up
         pre.push_back(s.times.preprocess);
         feat.push_back(s.times.features);
@@ -59,16 +61,10 @@ int main(int argc, char** argv) {
         total.push_back(s.times.total);
         iterations = s.iterations;
       }
-      const auto base = kSmallGicp.find(m.name);
-      const double t = median(total);
-      if (base != kSmallGicp.end()) {
-        const double b = threads == 1 ? base->second.first : base->second.second;
-        std::printf("%-6s %3d %10.2f %8.2f %8.2f %8.2f %8.2f %6d %12.1f %7.2fx\n", m.name.c_str(), threads,
-                    median(pre), median(feat), median(opt), median(map), t, iterations, b, b / t);
-      } else {
-        std::printf("%-6s %3d %10.2f %8.2f %8.2f %8.2f %8.2f %6d %12s %8s\n", m.name.c_str(), threads, median(pre),
-                    median(feat), median(opt), median(map), t, iterations, "-", "-");
-      }
+      const test::PoseError e = test::pose_error(reference, pose);
+      std::printf("%-8s %3d %10.2f %8.2f %8.2f %8.2f %8.2f %6d %9.2f %9.3f\n", m.name.c_str(), threads, median(pre),
+                  median(feat), median(opt), median(map), median(total), iterations, 100.0 * e.translation,
+                  e.rotation_deg);
     }
   }
   return 0;

@@ -1,35 +1,25 @@
 #include "benchmarks/registration/frame_step.hpp"
 
-#include "core/odometry/register_scans.hpp"
-#include "core/registration/methods.hpp"
-#include "core/registration/solver.hpp"
-
 namespace canyon::bench {
 
-std::unique_ptr<BackendTarget> prepare_target(Backend& backend, const PointCloud& raw_scan,
-                                              const OdometryParams& params) {
-  const PreparedScan t = prepare_scan(backend, raw_scan, params);
-  return backend.build_target({{t.cloud.get(), to_rigidf(Eigen::Isometry3d::Identity())}},
-                              TargetParams{find_method(params.method).target, params.voxel_resolution});
+std::unique_ptr<BackendTarget> prepare_target(const FrameStep& step, const PointCloud& raw_scan) {
+  return step.target(*step.run(raw_scan, nullptr, Eigen::Isometry3d::Identity()).cloud);
 }
 
-FrameStep run_frame_step(Backend& backend, const BackendTarget& target, const PointCloud& raw_scan,
-                         const Eigen::Isometry3d& guess, const OdometryParams& params) {
-  const Method& method = find_method(params.method);
-  FrameStep out;
-  Stopwatch total, stage;
-  auto cloud = backend.downsample(*backend.upload(raw_scan), params.downsample);
-  out.times.preprocess = stage.lap();
-  if (method.needs_covariances) backend.estimate_covariances(*cloud, params.covariance);
-  out.times.features = stage.lap();
-  const RegistrationResult r = align(backend, target, *cloud, guess, correspondence_params(params), params.solver);
-  out.times.optimize = stage.lap();
-  const auto next = backend.build_target({{cloud.get(), to_rigidf(Eigen::Isometry3d::Identity())}},
-                                         TargetParams{method.target, params.voxel_resolution});
-  out.times.map = stage.lap();
+TimedFrame run_frame_step(const FrameStep& step, const BackendTarget& target, const PointCloud& raw_scan,
+                          const Eigen::Isometry3d& guess) {
+  Stopwatch total;
+  FrameOutcome frame = step.run(raw_scan, &target, guess);
+  Stopwatch map;
+  const auto next = step.target(*frame.cloud);
+  next->size();  // a backend may build it asynchronously: the frame ends when it exists
+  TimedFrame out;
+  out.times = frame.times;
+  out.times.map = map.lap();
   out.times.total = total.lap();
-  out.T_target_source = r.T_target_source;
-  out.iterations = r.iterations;
+  out.T_target_source = frame.registration.T_target_source;
+  out.iterations = frame.registration.iterations;
+  out.converged = frame.registration.converged;
   return out;
 }
 

@@ -12,8 +12,11 @@
 
 #include "core/math/covariance.hpp"
 #include "core/math/linear_system.hpp"
+#include "core/math/ndt_factor.hpp"
+#include "core/math/ndt_voxel.hpp"
 #include "core/math/rigid.hpp"
 #include "core/math/robust_kernel.hpp"
+#include "core/math/voxel_search.hpp"
 #include "core/types/point_cloud.hpp"
 
 namespace canyon {
@@ -26,7 +29,8 @@ class BackendCloud {
   virtual bool has_covariances() const = 0;
 };
 
-// A registration target built from one or more clouds: a k-d tree (G-ICP, ICP) or a Gaussian voxel map (VGICP).
+// A registration target built from one or more clouds: a k-d tree (G-ICP, ICP), a Gaussian voxel map
+// (VGICP) or an NDT voxel map.
 class BackendTarget {
  public:
   virtual ~BackendTarget() = default;
@@ -44,21 +48,38 @@ struct CovarianceParams {
   CovarianceRegularization regularization = CovarianceRegularization::kPlane;
 };
 
-enum class TargetKind { kKdTree, kVoxelMap };
+enum class TargetKind {
+  kKdTree,       // the points themselves, searched for the nearest one
+  kVoxelMap,     // per voxel the mean of the points and the mean of their covariances (VGICP)
+  kNdtVoxelMap,  // per voxel the mean and inverse sample covariance of the points (NDT)
+};
 
 struct TargetParams {
   TargetKind kind = TargetKind::kKdTree;
-  float voxel_resolution = 1.0f;  // kVoxelMap only
+  float voxel_resolution = 1.0f;  // voxel maps
+  NdtVoxelParams ndt;             // kNdtVoxelMap
 };
 
-enum class FactorKind { kGicp, kPointToPoint };
+// What a correspondence contributes: core/math/gicp_factor.hpp or core/math/ndt_factor.hpp.
+enum class FactorKind { kGicp, kPointToPoint, kNdt };
 
 struct CorrespondenceParams {
   FactorKind factor = FactorKind::kGicp;
   float max_distance = 1.0f;  // k-d tree targets: nearest neighbours further than this are ignored
-  int neighbor_voxels = 1;    // voxel-map targets: 1, 7 or 27 voxels around each transformed point
+  int neighbor_voxels = 1;    // VGICP: 1, 7 or 27 voxels around each transformed point
   RobustKernel kernel{0.0f};
+  // NDT: which voxels a point scores against, the score's constants, and the chart's derivatives at the
+  // pose being linearised (set by the NDT solver for each evaluation).
+  NdtSearch ndt_search = NdtSearch::kDirect7;
+  NdtScoreConstants ndt_constants;
+  EulerDerivatives ndt_derivatives;
 };
+
+// The voxels a point of `params` pairs with in a voxel map of `resolution`.
+inline VoxelSearch voxel_search(const CorrespondenceParams& params, float resolution) {
+  return params.factor == FactorKind::kNdt ? ndt_voxel_search(params.ndt_search, resolution)
+                                           : neighbor_voxel_search(params.neighbor_voxels);
+}
 
 // One part of a target: a cloud and the transform that takes it into the target's frame.
 struct TargetPart {
@@ -85,13 +106,5 @@ class Backend {
   virtual LinearSystem6 linearize(const BackendTarget& target, const BackendCloud& source,
                                   const Rigidf& T_target_source, const CorrespondenceParams& params) = 0;
 };
-
-enum class BackendKind { kAuto, kCpu, kCuda };
-
-BackendKind parse_backend_kind(const std::string& name);
-// kAuto picks the GPU when one is present and the CPU otherwise (with a notice on stderr).
-// kCuda without a usable GPU throws BackendError. `threads` <= 0 keeps OpenMP's default.
-std::unique_ptr<Backend> make_backend(BackendKind kind, int threads = 0);
-bool cuda_backend_available(std::string* why_not = nullptr);
 
 }  // namespace canyon

@@ -1,6 +1,7 @@
 #include "core/io/trajectory_io.hpp"
 
 #include <cmath>
+#include <fstream>
 #include <optional>
 #include <string>
 #include <vector>
@@ -8,6 +9,8 @@
 #include "core/io/detail/file_bytes.hpp"
 #include "core/io/detail/number_text.hpp"
 #include "core/io/detail/text_lines.hpp"
+#include "core/math/se3.hpp"
+#include "core/types/error.hpp"
 
 namespace canyon {
 namespace {
@@ -143,6 +146,23 @@ Eigen::Isometry3d read_kitti_calibration(const std::filesystem::path& path) {
                                ") for a 3x4 calibration");
   }
   return from_rows(tr ? *tr : bare);
+}
+
+Eigen::Isometry3d read_transform(const std::filesystem::path& path, const std::string& what) {
+  const std::string name = what + " " + path.string();
+  std::ifstream in(path);
+  if (!in) throw InputError(name + ": cannot open");
+  std::vector<double> v;
+  double x;
+  while (in >> x) v.push_back(x);
+  if (!in.eof()) throw InputError(name + ": not a list of numbers");
+  if (v.size() != 12 && v.size() != 16) {
+    throw InputError(name + ": expected 12 or 16 numbers (a 3x4 or 4x4 matrix), found " + std::to_string(v.size()));
+  }
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 4; ++c) T.matrix()(r, c) = v[4 * r + c];
+  return orthonormalized(T);
 }
 
 }  // namespace canyon

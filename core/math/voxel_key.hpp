@@ -73,10 +73,11 @@ struct NeighborOffsets {
   int count;
 };
 
-inline NeighborOffsets make_neighbor_offsets(int count) {
+// Offsets first .. count-1 of the fixed order above (first = 1 leaves out the point's own voxel).
+inline NeighborOffsets make_neighbor_offsets(int count, int first = 0) {
   NeighborOffsets n{};
-  n.count = count;
-  for (int i = 0; i < count; ++i) n.offset[i] = voxel_neighbor_offset(i);
+  n.count = count - first;
+  for (int i = first; i < count; ++i) n.offset[i - first] = voxel_neighbor_offset(i);
   return n;
 }
 

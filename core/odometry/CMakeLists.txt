@@ -1,6 +1,7 @@
 target_sources(canyon_core PRIVATE
   accuracy.cpp
   deskew.cpp
+  frame_step.cpp
   odometry.cpp
   params.cpp
   register_scans.cpp

@@ -4,18 +4,12 @@
 #include <cmath>
 
 #include "core/odometry/deskew.hpp"
-#include "core/odometry/register_scans.hpp"
-#include "core/registration/solver.hpp"
 #include "core/types/error.hpp"
 
 namespace canyon {
 
 Odometry::Odometry(Backend& backend, const OdometryParams& params)
-    : backend_(backend), params_(params), method_(find_method(params.method)) {
-  validate(params_);
-}
-
-TargetParams Odometry::target_params() const { return TargetParams{method_.target, params_.voxel_resolution}; }
+    : backend_(backend), params_(params), step_(backend, params) {}
 
 bool Odometry::is_new_keyframe(const Eigen::Isometry3d& T_world_frame) const {
   if (keyframes_.empty()) return true;
@@ -30,60 +24,50 @@ void Odometry::rebuild_local_map() {
   for (const auto& kf : keyframes_) {
     parts.push_back({kf.cloud.get(), to_rigidf(T_world_target_.inverse() * kf.T_world_keyframe)});
   }
-  target_ = backend_.build_target(parts, target_params());
+  target_ = step_.target(parts);
 }
 
 FrameResult Odometry::add_frame(const PointCloud& scan, double stamp) {
   check_consistent(scan, "scan");
-  Stopwatch total, stage;
+  Stopwatch total;
   FrameResult r;
   r.index = trajectory_.size();
   r.stamp = stamp;
-  r.raw_points = scan.size();
   const bool first = trajectory_.empty();
   const double period = first ? last_period_ : stamp - trajectory_.stamps.back();
+  const bool deskewing = params_.deskew && scan.has_time() && !first;
 
-  // preprocess
-  std::unique_ptr<BackendCloud> raw;
-  if (params_.deskew && scan.has_time() && !first) {
-    raw = backend_.upload(deskew(scan, velocity_, last_period_));
-  } else {
-    raw = backend_.upload(scan);
-  }
-  std::unique_ptr<BackendCloud> cloud = backend_.downsample(*raw, params_.downsample);
-  raw.reset();
-  r.points = cloud->size();
-  require_points(method_, params_, r.points, r.raw_points);
-  r.times.preprocess = stage.lap();
-
-  // features
-  if (method_.needs_covariances) backend_.estimate_covariances(*cloud, params_.covariance);
-  r.times.features = stage.lap();
-
-  // optimize
+  // preprocess, features, optimize: the frame step, against the previous frame or the local map.
+  const Eigen::Isometry3d prediction = first ? Eigen::Isometry3d::Identity() : trajectory_.poses.back() * velocity_;
+  Stopwatch deskew_time;
+  const PointCloud undistorted = deskewing ? deskew(scan, velocity_, last_period_) : PointCloud();
+  const double deskew_ms = deskew_time.lap();
+  FrameOutcome frame = step_.run(deskewing ? undistorted : scan, first ? nullptr : target_.get(),
+                                 T_world_target_.inverse() * prediction);
+  r.raw_points = frame.raw_points;
+  r.points = frame.points;
+  r.times = frame.times;
+  r.times.preprocess += deskew_ms;
   Eigen::Isometry3d T_world_frame = Eigen::Isometry3d::Identity();
   if (!first) {
-    const Eigen::Isometry3d& T_world_prev = trajectory_.poses.back();
-    const Eigen::Isometry3d prediction = T_world_prev * velocity_;
-    r.registration = align(backend_, *target_, *cloud, T_world_target_.inverse() * prediction,
-                           correspondence_params(params_), params_.solver);
+    r.registration = frame.registration;
     T_world_frame = T_world_target_ * r.registration.T_target_source;
     if (!T_world_frame.matrix().allFinite()) {
       throw InputError("registration of frame " + std::to_string(r.index) + " produced a non-finite pose");
     }
-    velocity_ = T_world_prev.inverse() * T_world_frame;
+    velocity_ = trajectory_.poses.back().inverse() * T_world_frame;
     if (period > 0.0) last_period_ = period;
   }
-  r.times.optimize = stage.lap();
   r.T_world_frame = T_world_frame;
 
   // map and mapping
-  if (params_.deskew && scan.has_time() && !first) {
+  Stopwatch stage;
+  std::unique_ptr<BackendCloud> cloud = std::move(frame.cloud);
+  if (deskewing) {
     // The scan was undistorted with the previous frame's motion; before it becomes a target, undistort it
     // again with its own, just estimated. Otherwise each target carries the last estimate's error and the
     // next registration inherits it, which diverges on a turning drive.
-    cloud = backend_.downsample(*backend_.upload(deskew(scan, velocity_, last_period_)), params_.downsample);
-    if (method_.needs_covariances) backend_.estimate_covariances(*cloud, params_.covariance);
+    cloud = step_.run(deskew(scan, velocity_, last_period_), nullptr, Eigen::Isometry3d::Identity()).cloud;
   }
   if (params_.scan_to_model) {
     r.times.map = stage.lap();
@@ -95,7 +79,7 @@ FrameResult Odometry::add_frame(const PointCloud& scan, double stamp) {
     }
     r.times.mapping = stage.lap();
   } else {
-    target_ = backend_.build_target({{cloud.get(), to_rigidf(Eigen::Isometry3d::Identity())}}, target_params());
+    target_ = step_.target(*cloud);
     T_world_target_ = T_world_frame;
     r.times.map = stage.lap();
     r.keyframe = true;

@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "core/backend/backend.hpp"
+#include "core/odometry/frame_step.hpp"
 #include "core/odometry/params.hpp"
 #include "core/odometry/stage_times.hpp"
 #include "core/registration/methods.hpp"
@@ -42,13 +43,12 @@ class Odometry {
     Eigen::Isometry3d T_world_keyframe;
   };
 
-  TargetParams target_params() const;
   bool is_new_keyframe(const Eigen::Isometry3d& T_world_frame) const;
   void rebuild_local_map();
 
   Backend& backend_;
   OdometryParams params_;
-  const Method& method_;
+  FrameStep step_;
   Trajectory trajectory_;
   Eigen::Isometry3d velocity_ = Eigen::Isometry3d::Identity();  // T_prev_cur of the last frame
   double last_period_ = 0.1;

@@ -47,7 +47,28 @@ void reject_unknown(const json& j, std::initializer_list<const char*> keys, cons
   }
 }
 
+const std::pair<NdtSearch, const char*> kNdtSearches[] = {{NdtSearch::kKdTree, "kdtree"},
+                                                           {NdtSearch::kDirect26, "direct26"},
+                                                           {NdtSearch::kDirect7, "direct7"},
+                                                           {NdtSearch::kDirect1, "direct1"}};
+
 }  // namespace
+
+NdtSearch parse_ndt_search(const std::string& name) {
+  std::string known;
+  for (const auto& [mode, n] : kNdtSearches) {
+    if (name == n) return mode;
+    known += (known.empty() ? "" : ", ") + std::string(n);
+  }
+  throw InputError("unknown NDT search '" + name + "' (known: " + known + ", or default for the method's own)");
+}
+
+const char* ndt_search_name(NdtSearch search) {
+  for (const auto& [mode, n] : kNdtSearches) {
+    if (mode == search) return n;
+  }
+  return "direct7";
+}
 
 json to_json(const OdometryParams& p) {
   return {
@@ -63,6 +84,11 @@ json to_json(const OdometryParams& p) {
                   {"initial_lambda", p.solver.initial_lambda}, {"max_inner_iterations", p.solver.max_inner_iterations},
                   {"rotation_epsilon", p.solver.rotation_epsilon},
                   {"translation_epsilon", p.solver.translation_epsilon}}},
+      {"ndt", {{"search", p.ndt.search}, {"outlier_ratio", p.ndt.solver.outlier_ratio},
+               {"step_size", p.ndt.solver.step_size}, {"transformation_epsilon", p.ndt.solver.transformation_epsilon},
+               {"max_iterations", p.ndt.solver.max_iterations}, {"pcl_convergence", p.ndt.solver.pcl_convergence},
+               {"min_points_per_voxel", p.ndt.voxels.min_points},
+               {"eigenvalue_ratio", p.ndt.voxels.eigenvalue_ratio}}},
       {"deskew", p.deskew},
       {"scan_to_model", p.scan_to_model},
       {"keyframes", {{"translation", p.keyframes.translation}, {"rotation_deg", p.keyframes.rotation_deg},
@@ -72,7 +98,8 @@ json to_json(const OdometryParams& p) {
 
 void update_from_json(OdometryParams& p, const json& j, const std::string& source) {
   reject_unknown(j, {"method", "downsample", "covariance", "voxel_resolution", "neighbor_voxels",
-                     "max_correspondence_distance", "huber_delta", "solver", "deskew", "scan_to_model", "keyframes"},
+                     "max_correspondence_distance", "huber_delta", "solver", "ndt", "deskew", "scan_to_model",
+                     "keyframes"},
                  source, "");
   read(j, "method", p.method, source, "");
   if (j.contains("downsample")) {
@@ -105,6 +132,20 @@ void update_from_json(OdometryParams& p, const json& j, const std::string& sourc
     read(s, "max_inner_iterations", p.solver.max_inner_iterations, source, "solver.");
     read(s, "rotation_epsilon", p.solver.rotation_epsilon, source, "solver.");
     read(s, "translation_epsilon", p.solver.translation_epsilon, source, "solver.");
+  }
+  if (j.contains("ndt")) {
+    const json& n = j["ndt"];
+    reject_unknown(n, {"search", "outlier_ratio", "step_size", "transformation_epsilon", "max_iterations",
+                       "pcl_convergence", "min_points_per_voxel", "eigenvalue_ratio"},
+                   source, "ndt.");
+    read(n, "search", p.ndt.search, source, "ndt.");
+    read(n, "outlier_ratio", p.ndt.solver.outlier_ratio, source, "ndt.");
+    read(n, "step_size", p.ndt.solver.step_size, source, "ndt.");
+    read(n, "transformation_epsilon", p.ndt.solver.transformation_epsilon, source, "ndt.");
+    read(n, "max_iterations", p.ndt.solver.max_iterations, source, "ndt.");
+    read(n, "pcl_convergence", p.ndt.solver.pcl_convergence, source, "ndt.");
+    read(n, "min_points_per_voxel", p.ndt.voxels.min_points, source, "ndt.");
+    read(n, "eigenvalue_ratio", p.ndt.voxels.eigenvalue_ratio, source, "ndt.");
   }
   read(j, "deskew", p.deskew, source, "");
   read(j, "scan_to_model", p.scan_to_model, source, "");
@@ -143,6 +184,14 @@ void validate(const OdometryParams& p) {
   if (!(p.huber_delta >= 0.0f)) fail("huber_delta must be >= 0");
   if (p.solver.max_iterations < 1) fail("solver.max_iterations must be >= 1");
   if (p.keyframes.window < 1) fail("keyframes.window must be >= 1");
+  if (p.ndt.search != "default") parse_ndt_search(p.ndt.search);
+  if (!(p.ndt.solver.outlier_ratio > 0.0 && p.ndt.solver.outlier_ratio < 1.0)) fail("ndt.outlier_ratio must be in (0, 1)");
+  if (!(p.ndt.solver.step_size > 0.0)) fail("ndt.step_size must be > 0");
+  if (!(p.ndt.solver.transformation_epsilon > 0.0)) fail("ndt.transformation_epsilon must be > 0");
+  if (p.ndt.solver.max_iterations < 1) fail("ndt.max_iterations must be >= 1");
+  if (p.ndt.voxels.min_points < 3) fail("ndt.min_points_per_voxel must be >= 3");
+  if (!(p.ndt.voxels.eigenvalue_ratio > 0.0 && p.ndt.voxels.eigenvalue_ratio <= 1.0))
+    fail("ndt.eigenvalue_ratio must be in (0, 1]");
 }
 
 }  // namespace canyon

@@ -16,6 +16,14 @@ struct KeyframeParams {
   int window = 20;            // keyframes kept in the local map
 };
 
+// NDT and NDT-OMP (core/registration/ndt_solver.hpp); the voxel size is voxel_resolution (PCL's and
+// ndt_omp's default 1.0 m; the paper's outdoor runs used 3.0 m).
+struct NdtParams {
+  std::string search = "default";  // the method's own (ndt: kdtree, ndt-omp: direct7), or one of them by name
+  NdtSolverParams solver;
+  NdtVoxelParams voxels;
+};
+
 struct OdometryParams {
   std::string method = "gicp";
   DownsampleParams downsample{0.25f, 0.5f, 120.0f};
@@ -25,6 +33,7 @@ struct OdometryParams {
   float max_correspondence_distance = 1.0f;
   float huber_delta = 0.0f;  // 0: no robust kernel
   SolverParams solver;
+  NdtParams ndt;
   bool deskew = false;         // undistort each scan from its per-point times, constant velocity
   bool scan_to_model = false;  // register to a local map of keyframes instead of the previous scan
   KeyframeParams keyframes;
@@ -37,5 +46,9 @@ void update_from_json(OdometryParams& params, const nlohmann::json& j, const std
 void update_from_file(OdometryParams& params, const std::filesystem::path& path);
 // Throws InputError when a value is out of range (negative leaf, k < 3, neighbour voxels not 1/7/27, ...).
 void validate(const OdometryParams& params);
+
+// "kdtree", "direct26", "direct7", "direct1"; InputError listing them for another name.
+NdtSearch parse_ndt_search(const std::string& name);
+const char* ndt_search_name(NdtSearch search);
 
 }  // namespace canyon

@@ -1,5 +1,8 @@
 target_sources(canyon_core PRIVATE
+  euler_chart.cpp
   methods.cpp
+  more_thuente.cpp
+  ndt_solver.cpp
   result.cpp
   solver.cpp
 )

@@ -1,28 +1,61 @@
 #include "core/registration/methods.hpp"
 
+#include <algorithm>
+
+#include "core/backend/backend_names.hpp"
 #include "core/types/error.hpp"
 
 namespace canyon {
 
 const std::vector<Method>& registered_methods() {
+  const std::vector<std::string> all = concrete_backend_names();
+  const std::vector<std::string> gauss_newton = {"covariance", "max_correspondence_distance", "huber_delta", "solver"};
   static const std::vector<Method> methods = {
-      {"icp", "point-to-point ICP (Besl and McKay 1992) with a k-d tree", false, TargetKind::kKdTree,
-       FactorKind::kPointToPoint},
-      {"gicp", "Generalized-ICP (Segal et al. 2009), plane-regularised covariances, k-d tree correspondences",
-       true, TargetKind::kKdTree, FactorKind::kGicp},
-      {"vgicp", "Voxelized G-ICP (Koide et al. 2021): Gaussian voxel map, 1/7/27 neighbour voxels", true,
-       TargetKind::kVoxelMap, FactorKind::kGicp},
+      {"icp", "ICP", "point-to-point ICP (Besl and McKay 1992) with a k-d tree", false, TargetKind::kKdTree,
+       FactorKind::kPointToPoint, SolverKind::kGaussNewton, NdtSearch::kDirect7,
+       {"max_correspondence_distance", "huber_delta", "solver"}, all},
+      {"gicp", "G-ICP, FastGICP",
+       "Generalized-ICP (Segal et al. 2009), plane-regularised covariances, k-d tree correspondences", true,
+       TargetKind::kKdTree, FactorKind::kGicp, SolverKind::kGaussNewton, NdtSearch::kDirect7, gauss_newton, all},
+      {"vgicp", "FastVGICP, FastVGICP-CUDA (cuda backend)",
+       "Voxelized G-ICP (Koide et al. 2021): Gaussian voxel map, 1/7/27 neighbour voxels", true,
+       TargetKind::kVoxelMap, FactorKind::kGicp, SolverKind::kGaussNewton, NdtSearch::kDirect7,
+       {"covariance", "voxel_resolution", "neighbor_voxels", "huber_delta", "solver"}, all},
+      {"ndt", "NDT (PCL)",
+       "NDT (Magnusson 2009) as PCL 1.13 runs it: voxel normal distributions, Newton with More-Thuente line "
+       "search, voxel means within one resolution (KDTREE)",
+       false, TargetKind::kNdtVoxelMap, FactorKind::kNdt, SolverKind::kNdtNewton, NdtSearch::kKdTree,
+       {"voxel_resolution", "ndt"}, all},
+      {"ndt-omp", "NDT-OMP",
+       "NDT as ndt_omp runs it (Koide): PCL's score and solver, direct neighbour voxels (DIRECT7 by default; "
+       "ndt.search: kdtree, direct26, direct7, direct1)",
+       false, TargetKind::kNdtVoxelMap, FactorKind::kNdt, SolverKind::kNdtNewton, NdtSearch::kDirect7,
+       {"voxel_resolution", "ndt"}, all},
   };
   return methods;
 }
 
 const Method& find_method(const std::string& name) {
-  std::string known;
   for (const auto& m : registered_methods()) {
     if (m.name == name) return m;
-    known += (known.empty() ? "" : ", ") + m.name;
   }
-  throw InputError("unknown method '" + name + "' (known: " + known + ")");
+  throw InputError("unknown method '" + name + "' (known: " + method_list() + ")");
+}
+
+std::vector<std::string> method_names() {
+  std::vector<std::string> out;
+  for (const auto& m : registered_methods()) out.push_back(m.name);
+  return out;
+}
+
+bool runs_on(const Method& method, const std::string& backend) {
+  return std::find(method.backends.begin(), method.backends.end(), backend) != method.backends.end();
+}
+
+std::string method_list() {
+  std::string out;
+  for (const auto& m : registered_methods()) out += (out.empty() ? "" : ", ") + m.name;
+  return out;
 }
 
 }  // namespace canyon

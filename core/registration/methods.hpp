@@ -1,23 +1,35 @@
 #pragma once
-// The registry of registration methods. The CLI, the benchmarks and the tests enumerate it, so a method
-// added here appears everywhere without edits elsewhere.
+// The registry of registration methods: one entry per method. The CLI's help, `canyon methods`,
+// `canyon bench --methods all`, `canyon bench plan`, the README's method table (checked by a test) and the
+// tests that loop over methods enumerate it, so a method added here appears everywhere without other edits.
+// A backend maps (factor, target) to its kernel in one place (cpu/linearize.cpp, cuda/linearize.cu).
 #include <string>
 #include <vector>
 
 #include "core/backend/backend.hpp"
+#include "core/registration/solver.hpp"
 
 namespace canyon {
 
 struct Method {
   std::string name;
+  std::string paper_row;  // the row of Huang et al.'s Table 1 it reproduces
   std::string description;
   bool needs_covariances;  // the `features` stage estimates per-point covariances
   TargetKind target;
   FactorKind factor;
+  SolverKind solver;
+  NdtSearch ndt_search;                 // NDT methods: the neighbour search unless ndt.search says otherwise
+  std::vector<std::string> parameters;  // the config keys it reads beyond downsample, deskew and keyframes
+  std::vector<std::string> backends;    // the backends that run it (core/backend/backend_names.hpp)
 };
 
 const std::vector<Method>& registered_methods();
 // Throws InputError listing the known names.
 const Method& find_method(const std::string& name);
+std::vector<std::string> method_names();
+bool runs_on(const Method& method, const std::string& backend);
+// "icp, gicp, ..." for help texts and error messages.
+std::string method_list();
 
 }  // namespace canyon

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "core/registration/ndt_solver.hpp"
 #include "core/types/error.hpp"
 
 namespace canyon {
@@ -24,8 +25,16 @@ bool small_update(const Vector6d& dx, const SolverParams& p) {
 }  // namespace
 
 RegistrationResult align(Backend& backend, const BackendTarget& target, const BackendCloud& source,
-                         const Eigen::Isometry3d& initial_guess, const CorrespondenceParams& correspondence,
-                         const SolverParams& solver) {
+                         const Eigen::Isometry3d& initial_guess, const RegistrationParams& params) {
+  if (params.solver == SolverKind::kNdtNewton) {
+    return align_ndt(backend, target, source, initial_guess, params.correspondence, params.ndt);
+  }
+  return align_gauss_newton(backend, target, source, initial_guess, params.correspondence, params.gauss_newton);
+}
+
+RegistrationResult align_gauss_newton(Backend& backend, const BackendTarget& target, const BackendCloud& source,
+                                      const Eigen::Isometry3d& initial_guess, const CorrespondenceParams& correspondence,
+                                      const SolverParams& solver) {
   RegistrationResult result;
   Eigen::Isometry3d T = initial_guess;
   LinearSystem6 system = backend.linearize(target, source, to_rigidf(T), correspondence);

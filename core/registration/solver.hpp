@@ -17,9 +17,33 @@ struct SolverParams {
   double translation_epsilon = 5e-4;  // m: ...and its translation too
 };
 
+// How a method finds its pose: Gauss-Newton (or LM) on SE(3) over squared residuals, or Newton's method with
+// the More-Thuente line search on NDT's score (core/registration/ndt_solver.hpp).
+enum class SolverKind { kGaussNewton, kNdtNewton };
+
+// PCL 1.13's NDT settings, with canyon's convergence test by default (see ndt_solver.hpp).
+struct NdtSolverParams {
+  double outlier_ratio = 0.55;
+  double step_size = 0.1;                // the longest step of one iteration, in the chart's units (m, rad)
+  double transformation_epsilon = 0.001;  // converged once a step is shorter than this
+  int max_iterations = 35;
+  bool pcl_convergence = false;  // PCL 1.13's test instead: squared translation of a step <= epsilon
+};
+
+struct RegistrationParams {
+  SolverKind solver = SolverKind::kGaussNewton;
+  CorrespondenceParams correspondence;
+  SolverParams gauss_newton;
+  NdtSolverParams ndt;
+};
+
 // Registers `source` to `target` from the guess T_target_source.
 RegistrationResult align(Backend& backend, const BackendTarget& target, const BackendCloud& source,
-                         const Eigen::Isometry3d& initial_guess, const CorrespondenceParams& correspondence,
-                         const SolverParams& solver);
+                         const Eigen::Isometry3d& initial_guess, const RegistrationParams& params);
+
+// Gauss-Newton or LM on SE(3), T <- T exp(dx).
+RegistrationResult align_gauss_newton(Backend& backend, const BackendTarget& target, const BackendCloud& source,
+                                      const Eigen::Isometry3d& initial_guess, const CorrespondenceParams& correspondence,
+                                      const SolverParams& solver);
 
 }  // namespace canyon

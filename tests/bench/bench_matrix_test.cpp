@@ -8,7 +8,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "core/backend/backend.hpp"
+#include "tools/backends/backend_factory.hpp"
 #include "tests/bench/matrix_fixture.hpp"
 #include "tests/support/test_data.hpp"
 #include "tools/bench/renderer.hpp"

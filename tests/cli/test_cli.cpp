@@ -10,7 +10,7 @@
 #include "core/io/scan_io.hpp"
 #include "core/io/trajectory_io.hpp"
 #include "tests/support/synthetic_sequence.hpp"
-#include "core/backend/backend.hpp"
+#include "tools/backends/backend_factory.hpp"
 #include "tests/support/test_data.hpp"
 
 namespace canyon {

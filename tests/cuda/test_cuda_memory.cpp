@@ -5,6 +5,7 @@
 #include "core/math/se3.hpp"
 #include "core/types/error.hpp"
 #include "cpu/cpu_backend.hpp"
+#include "tools/backends/backend_factory.hpp"
 #include "tests/cuda/cuda_test_support.hpp"
 
 namespace canyon {

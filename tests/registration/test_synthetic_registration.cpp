@@ -2,9 +2,11 @@
 // registered to the target from the truth perturbed by up to 0.3 m and 3 degrees.
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <random>
 
 #include "core/odometry/register_scans.hpp"
+#include "core/registration/methods.hpp"
 #include "tests/support/backends.hpp"
 #include "tests/support/pose_error.hpp"
 #include "tests/support/synthetic_scene.hpp"
@@ -26,7 +28,9 @@ void PrintTo(const Case& c, std::ostream* os) {
 }
 
 std::string case_name(const testing::TestParamInfo<Case>& info) {
-  return info.param.method + "_" + info.param.backend + (info.param.noise > 0 ? "_noisy" : "_exact");
+  std::string method = info.param.method;
+  for (char& ch : method) ch = std::isalnum(static_cast<unsigned char>(ch)) ? ch : '_';
+  return method + "_" + info.param.backend + (info.param.noise > 0 ? "_noisy" : "_exact");
 }
 
 class SyntheticRegistration : public testing::TestWithParam<Case> {};
@@ -79,13 +83,31 @@ TEST_P(SyntheticRegistration, RecoversKnownTransform) {
   }
 }
 
+// Tolerances (m, deg) without and with 2 cm range noise. G-ICP, VGICP and NDT reach their solvers'
+// precision (NDT measured within 1.4 mm / 0.008 deg here). Point-to-point ICP pairs
+// two different samplings of the same surfaces and converges 1-9 cm off along the street (measured), the
+// weakness the paper's ICP row shows. A new kind of method gets 2 cm / 0.2 deg until it has its own.
+struct Tolerance {
+  double exact_m, exact_deg, noisy_m, noisy_deg;
+};
+
+Tolerance tolerance(const Method& m) {
+  if (m.factor == FactorKind::kGicp && m.target == TargetKind::kKdTree) return {0.002, 0.02, 0.02, 0.1};
+  if (m.factor == FactorKind::kGicp) return {0.005, 0.05, 0.02, 0.1};
+  if (m.factor == FactorKind::kPointToPoint) return {0.1, 0.5, 0.1, 0.5};
+  if (m.factor == FactorKind::kNdt) return {0.005, 0.03, 0.005, 0.03};
+  return {0.02, 0.2, 0.03, 0.3};
+}
+
 std::vector<Case> cases() {
   std::vector<Case> out;
-  for (const std::string& b : test::test_backends()) {
-    out.push_back({"gicp", b, 0.0, 0.002, 0.02});
-    out.push_back({"vgicp", b, 0.0, 0.005, 0.05});
-    out.push_back({"gicp", b, 0.02, 0.02, 0.1});
-    out.push_back({"vgicp", b, 0.02, 0.02, 0.1});
+  for (const Method& m : registered_methods()) {
+    const Tolerance t = tolerance(m);
+    for (const std::string& b : test::test_backends()) {
+      if (!runs_on(m, b)) continue;
+      out.push_back({m.name, b, 0.0, t.exact_m, t.exact_deg});
+      out.push_back({m.name, b, 0.02, t.noisy_m, t.noisy_deg});
+    }
   }
   return out;
 }

@@ -5,11 +5,11 @@
 #include <string>
 #include <vector>
 
-#include "core/backend/backend.hpp"
+#include "tools/backends/backend_factory.hpp"
 
 namespace canyon::test {
 
-inline std::vector<std::string> test_backends() { return {"cpu", "cuda"}; }
+inline std::vector<std::string> test_backends() { return concrete_backend_names(); }
 
 // nullptr with *why set when the backend is not usable on this machine.
 inline std::unique_ptr<Backend> make_test_backend(const std::string& name, std::string* why) {

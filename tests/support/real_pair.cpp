@@ -4,20 +4,12 @@
 #include <stdexcept>
 
 #include "core/io/scan_io.hpp"
+#include "core/io/trajectory_io.hpp"
 #include "tests/support/test_data.hpp"
 
 namespace canyon::test {
 
-Eigen::Isometry3d read_matrix4(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  Eigen::Matrix4d M;
-  for (int i = 0; i < 16; ++i) {
-    if (!(in >> M(i / 4, i % 4))) throw std::runtime_error("cannot read a 4x4 matrix from " + path.string());
-  }
-  Eigen::Isometry3d T;
-  T.matrix() = M;
-  return T;
-}
+Eigen::Isometry3d read_matrix4(const std::filesystem::path& path) { return read_transform(path, "reference"); }
 
 RealPair load_real_pair(bool ply) {
   const auto d = data_dir();

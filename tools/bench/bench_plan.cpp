@@ -2,23 +2,24 @@
 
 #include <algorithm>
 
-#include "core/backend/backend.hpp"
+#include "tools/backends/backend_factory.hpp"
 #include "core/registration/methods.hpp"
 #include "core/types/error.hpp"
 
 namespace canyon::bench {
 namespace {
 
-const std::vector<std::string> kBackends = {"cpu", "cuda"};
-
 std::vector<std::string> known_backends(const std::vector<std::string>& names) {
+  const std::vector<std::string> backends = concrete_backend_names();
   for (const auto& n : names) {
-    if (std::find(kBackends.begin(), kBackends.end(), n) == kBackends.end()) {
-      throw InputError("unknown backend '" + n + "' (expected cpu or cuda)");
+    if (std::find(backends.begin(), backends.end(), n) == backends.end()) {
+      std::string known;
+      for (const auto& b : backends) known += (known.empty() ? "" : ", ") + b;
+      throw InputError("unknown backend '" + n + "' (known: " + known + ")");
     }
   }
   std::vector<std::string> out;
-  for (const auto& b : kBackends) {
+  for (const auto& b : backends) {
     if (std::find(names.begin(), names.end(), b) != names.end()) out.push_back(b);
   }
   return out;
@@ -81,7 +82,9 @@ BenchPlan make_plan(const PlanRequest& request) {
   }
   for (std::size_t s = 0; s < plan.sequences.size(); ++s) {
     for (const auto& m : plan.methods) {
-      for (const auto& b : plan.backends) plan.jobs.push_back({s, m, b, run_dir(plan.sequences[s].label, m, b)});
+      for (const auto& b : plan.backends) {
+        if (runs_on(find_method(m), b)) plan.jobs.push_back({s, m, b, run_dir(plan.sequences[s].label, m, b)});
+      }
     }
   }
   return plan;

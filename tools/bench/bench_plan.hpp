@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/backend/backend_names.hpp"
 #include "core/io/sequence.hpp"
 
 namespace canyon::bench {
@@ -19,7 +20,7 @@ struct PlannedSequence {
 struct BenchJob {
   std::size_t sequence = 0;  // into BenchPlan::sequences
   std::string method;
-  std::string backend;        // "cpu" or "cuda"
+  std::string backend;        // a concrete backend (core/backend/backend_names.hpp)
   std::filesystem::path dir;  // relative to the report: runs/<label>/<method>/<backend>
 };
 
@@ -36,7 +37,7 @@ struct BenchPlan {
 
 struct PlanRequest {
   std::vector<std::string> methods{"all"};  // "all" or registry names
-  std::vector<std::string> backends{"cpu", "cuda"};
+  std::vector<std::string> backends = concrete_backend_names();
   std::vector<std::string> sequences;
   double period = 0.1;
   // Keep every backend asked for, available here or not: a cluster's nodes may have the GPU the

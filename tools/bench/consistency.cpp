@@ -4,7 +4,7 @@
 #include <limits>
 #include <memory>
 
-#include "core/backend/backend.hpp"
+#include "tools/backends/backend_factory.hpp"
 #include "core/eval/statistics.hpp"
 #include "core/io/scan_io.hpp"
 #include "core/types/error.hpp"

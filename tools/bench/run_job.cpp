@@ -4,6 +4,7 @@
 
 #include "core/odometry/run_outputs.hpp"
 #include "tools/bench/run_files.hpp"
+#include "tools/backends/backend_factory.hpp"
 
 namespace canyon::bench {
 namespace {

@@ -3,6 +3,7 @@
 // every canyon error into a message on stderr and a non-zero exit code.
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <string>
 
 namespace canyon::cli {
 
@@ -14,5 +15,9 @@ Command add_register_command(CLI::App& app);
 Command add_eval_command(CLI::App& app);
 Command add_simulate_command(CLI::App& app);
 Command add_bench_command(CLI::App& app);
+Command add_methods_command(CLI::App& app);
+
+// The registry as the Markdown table `canyon methods` prints and the README holds.
+std::string methods_markdown();
 
 }  // namespace canyon::cli

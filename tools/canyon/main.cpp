@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   add(canyon::cli::add_eval_command);
   add(canyon::cli::add_simulate_command);
   add(canyon::cli::add_bench_command);
+  add(canyon::cli::add_methods_command);
 
   try {
     app.parse(argc, argv);

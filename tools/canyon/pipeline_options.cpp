@@ -1,20 +1,27 @@
 #include "tools/canyon/pipeline_options.hpp"
 
+#include "core/registration/methods.hpp"
+
 namespace canyon::cli {
 
 void add_pipeline_options(CLI::App& app, PipelineOptions& o) {
-  app.add_option("--method", o.method, "registration method: icp, gicp (default) or vgicp");
-  app.add_option("--backend", o.backend, "auto, cpu or cuda")->capture_default_str();
+  app.add_option("--method", o.method, "registration method (default gicp): " + method_list() +
+                                            "; `canyon methods` describes them");
+  std::string backends;
+  for (const auto& b : backend_names()) backends += (backends.empty() ? "" : ", ") + b.name;
+  app.add_option("--backend", o.backend, backends)->capture_default_str();
   app.add_option("--threads", o.threads, "CPU threads (default: OMP_NUM_THREADS or all cores)");
   app.add_option("--config", o.config, "JSON parameter file (e.g. a previous summary.json)");
   app.add_option("--downsample", o.leaf, "voxel-grid leaf in metres (default 0.25; 0 keeps every point)");
-  app.add_option("--voxel-resolution", o.voxel_resolution, "VGICP voxel size in metres (default 1.0)");
+  app.add_option("--voxel-resolution", o.voxel_resolution, "VGICP and NDT voxel size in metres (default 1.0)");
+  app.add_option("--ndt-search", o.ndt_search, "NDT neighbour voxels: kdtree, direct26, direct7, direct1 (default: "
+                                               "the method's own, ndt kdtree, ndt-omp direct7)");
   app.add_option("--neighbor-voxels", o.neighbor_voxels, "VGICP neighbour voxels: 1, 7 or 27 (default 1)");
   app.add_option("--max-correspondence", o.max_correspondence, "G-ICP/ICP max correspondence distance, m (default 1)");
   app.add_option("-k,--neighbors", o.k, "neighbours per covariance (default 10)");
   app.add_option("--min-range", o.min_range, "drop points closer than this, m (default 0.5)");
   app.add_option("--max-range", o.max_range, "drop points beyond this, m (default 120)");
-  app.add_option("--max-iterations", o.max_iterations, "registration iteration cap (default 20)");
+  app.add_option("--max-iterations", o.max_iterations, "registration iteration cap (default 20; NDT 35)");
   app.add_flag("--deskew", o.deskew, "undistort each scan from its per-point times (constant velocity)");
   app.add_flag("--scan-to-model", o.scan_to_model, "register to a local map of keyframes, not the last scan");
 }
@@ -30,7 +37,11 @@ OdometryParams resolve_params(const PipelineOptions& o) {
   if (o.k) p.covariance.k = *o.k;
   if (o.min_range) p.downsample.min_range = *o.min_range;
   if (o.max_range) p.downsample.max_range = *o.max_range;
-  if (o.max_iterations) p.solver.max_iterations = *o.max_iterations;
+  if (o.max_iterations) {
+    p.solver.max_iterations = *o.max_iterations;
+    p.ndt.solver.max_iterations = *o.max_iterations;
+  }
+  if (o.ndt_search) p.ndt.search = *o.ndt_search;
   if (o.deskew) p.deskew = true;
   if (o.scan_to_model) p.scan_to_model = true;
   validate(p);

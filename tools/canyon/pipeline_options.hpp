@@ -5,13 +5,13 @@
 #include <optional>
 #include <string>
 
-#include "core/backend/backend.hpp"
+#include "tools/backends/backend_factory.hpp"
 #include "core/odometry/params.hpp"
 
 namespace canyon::cli {
 
 struct PipelineOptions {
-  std::optional<std::string> method;
+  std::optional<std::string> method, ndt_search;
   std::string backend = "auto";
   int threads = 0;
   std::string config;

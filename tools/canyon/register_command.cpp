@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/io/scan_io.hpp"
+#include "core/io/trajectory_io.hpp"
 #include "core/odometry/register_scans.hpp"
 #include "core/types/error.hpp"
 #include "tools/canyon/commands.hpp"
@@ -20,30 +21,13 @@ struct RegisterOptions {
   PipelineOptions pipeline;
 };
 
-// A 4x4 (16 numbers) or 3x4 (12 numbers) matrix, row-major, whitespace separated.
-Eigen::Isometry3d read_transform(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError("--init " + path + ": cannot open");
-  std::vector<double> v;
-  double x;
-  while (in >> x) v.push_back(x);
-  if (!in.eof()) throw InputError("--init " + path + ": not a list of numbers");
-  if (v.size() != 12 && v.size() != 16) {
-    throw InputError("--init " + path + ": expected 12 or 16 numbers (a 3x4 or 4x4 matrix), found " +
-                     std::to_string(v.size()));
-  }
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 4; ++c) T.matrix()(r, c) = v[4 * r + c];
-  return orthonormalized(T);
-}
 
 int run(const RegisterOptions& o) {
   const OdometryParams params = resolve_params(o.pipeline);
   auto backend = make_backend(o.pipeline);
   const PointCloud target = read_scan_warn(o.target);
   const PointCloud source = read_scan_warn(o.source);
-  const Eigen::Isometry3d init = o.init.empty() ? Eigen::Isometry3d::Identity() : read_transform(o.init);
+  const Eigen::Isometry3d init = o.init.empty() ? Eigen::Isometry3d::Identity() : read_transform(o.init, "--init");
   const RegistrationResult r = register_scans(*backend, target, source, init, params);
   const Eigen::Matrix4d& M = r.T_target_source.matrix();
   if (o.json) {

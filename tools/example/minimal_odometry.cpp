@@ -1,6 +1,7 @@
 // The library in a dozen lines: odometry over a directory of scans, printing each pose.
 // Build it against an installed canyon with find_package(canyon) (see CMakeLists.txt beside it).
 #include "core/canyon.hpp"
+#include "tools/backends/backend_factory.hpp"
 #include <cstdio>
 
 int main(int argc, char** argv) {

@@ -1,8 +1,7 @@
-// The run-time choice of backend. This file is compiled into the umbrella `canyon` library, which links
-// every backend that was built; canyon_core itself knows none of them.
+#include "tools/backends/backend_factory.hpp"
+
 #include <iostream>
 
-#include "core/backend/backend.hpp"
 #include "core/types/error.hpp"
 #include "cpu/cpu_backend.hpp"
 #if CANYON_HAVE_CUDA
@@ -10,13 +9,6 @@
 #endif
 
 namespace canyon {
-
-BackendKind parse_backend_kind(const std::string& name) {
-  if (name == "auto") return BackendKind::kAuto;
-  if (name == "cpu") return BackendKind::kCpu;
-  if (name == "cuda" || name == "gpu") return BackendKind::kCuda;
-  throw InputError("unknown backend '" + name + "' (expected auto, cpu or cuda)");
-}
 
 bool cuda_backend_available(std::string* why_not) {
 #if CANYON_HAVE_CUDA
