@@ -23,6 +23,7 @@
 
 #include "benchmarks/cuda/frame_pipeline.hpp"
 #include "core/io/scan_io.hpp"
+#include "core/registration/methods.hpp"
 #include "cpu/cpu_backend.hpp"
 #include "cuda/cuda_backend.hpp"
 #if CANYON_BENCH_SYNTHETIC_DRIVE
@@ -231,8 +232,13 @@ int main(int argc, char** argv) {
     report.line("## Frame latency (ms)");
     report.line("| data | raw points | method | backend | p50 | p99 | max | mean | iterations |");
     report.line("|---|---|---|---|---|---|---|---|---|");
+    std::vector<std::string> methods;
+    for (const Method& m : registered_methods()) {
+      if (runs_on(m, "cuda")) methods.push_back(m.name);
+    }
     for (const Dataset& d : sets) {
-      for (const char* method : {"vgicp", "gicp"}) {
+      for (const std::string& name : methods) {
+        const char* method = name.c_str();
         const LatencyRun g = run_latency(gpu, d, method, frames);
         const LatencyRun c = run_latency(cpu, d, method, cpu_frames);
         for (const auto& [name, r] : {std::pair{"cuda", g}, std::pair{"cpu", c}}) {
@@ -247,7 +253,8 @@ int main(int argc, char** argv) {
     report.line("| data | method | upload | downsample | covariances | build_target | linearize | linearize calls |");
     report.line("|---|---|---|---|---|---|---|---|");
     for (const Dataset& d : sets) {
-      for (const char* method : {"vgicp", "gicp"}) {
+      for (const std::string& name : methods) {
+        const char* method = name.c_str();
         double calls = 0;
         auto t = run_stage_times(gpu, d, method, std::min(frames, 100), &calls);
         report.line("| %s | %s | %.3f | %.3f | %.3f | %.3f | %.3f | %.1f |", d.name.c_str(), method, t["upload"],

@@ -14,7 +14,7 @@ else()
   message(STATUS "canyon bench: bench_basin skipped (it needs the tests' synthetic scene: CANYON_BUILD_TESTS=ON)")
 endif()
 
-# pcl::GeneralizedIterativeClosestPoint beside canyon's G-ICP. PCL stays in this target alone. Its one PCL
+# pcl::GeneralizedIterativeClosestPoint and pcl::NormalDistributionsTransform beside canyon's G-ICP and NDT. PCL stays in this target alone. Its one PCL
 # source file is compiled at the baseline ISA Debian built PCL with, since Eigen aligns differently under
 # AVX2, and is listed first so that the linker keeps its copies of the Eigen code both sides instantiate
 # (baseline code is correct on AVX2-aligned data; the reverse is not).
@@ -23,12 +23,12 @@ endif()
 set(CMAKE_DISABLE_FIND_PACKAGE_VTK ON)
 find_package(PCL 1.13 QUIET COMPONENTS common registration filters kdtree search)
 if(PCL_FOUND)
-  add_executable(bench_pcl_gicp pcl_gicp_step.cpp bench_pcl_gicp.cpp frame_step.cpp)
-  target_link_libraries(bench_pcl_gicp PRIVATE canyon ${PCL_LIBRARIES})
-  target_include_directories(bench_pcl_gicp SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+  add_executable(bench_pcl pcl_gicp_step.cpp pcl_ndt_step.cpp bench_pcl.cpp frame_step.cpp)
+  target_link_libraries(bench_pcl PRIVATE canyon ${PCL_LIBRARIES})
+  target_include_directories(bench_pcl SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
   if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
-    set_source_files_properties(pcl_gicp_step.cpp PROPERTIES COMPILE_OPTIONS "-march=x86-64")
+    set_source_files_properties(pcl_gicp_step.cpp pcl_ndt_step.cpp PROPERTIES COMPILE_OPTIONS "-march=x86-64")
   endif()
 else()
-  message(STATUS "canyon bench: PCL 1.13 not found, bench_pcl_gicp skipped (apt-get install libpcl-dev)")
+  message(STATUS "canyon bench: PCL 1.13 not found, bench_pcl skipped (apt-get install libpcl-dev)")
 endif()

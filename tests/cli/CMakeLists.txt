@@ -1,4 +1,5 @@
 canyon_test(test_cli test_cli.cpp)
+target_compile_definitions(test_cli PRIVATE CANYON_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_cli canyon_cli)
 
 # The README's library example, built against an installed canyon with find_package(canyon).

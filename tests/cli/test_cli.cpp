@@ -9,12 +9,23 @@
 
 #include "core/io/scan_io.hpp"
 #include "core/io/trajectory_io.hpp"
+#include "core/registration/methods.hpp"
 #include "tests/support/synthetic_sequence.hpp"
 #include "tools/backends/backend_factory.hpp"
 #include "tests/support/test_data.hpp"
 
 namespace canyon {
 namespace {
+
+// The README's method table, between its markers.
+std::string readme_methods_table() {
+  std::ifstream in(std::filesystem::path(CANYON_SOURCE_DIR) / "README.md");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string begin = "<!-- methods: canyon methods -->\n", end = "<!-- /methods -->";
+  const auto a = text.find(begin), b = text.find(end);
+  if (a == std::string::npos || b == std::string::npos || b < a) return "(no method table in README.md)";
+  return text.substr(a + begin.size(), b - a - begin.size());
+}
 
 struct Result {
   int status;
@@ -44,10 +55,28 @@ class Cli : public testing::Test {
   }
 };
 
+TEST_F(Cli, TheReadmeListsTheRegisteredMethods) {
+  const Result r = run("methods");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(readme_methods_table(), r.output) << "paste `canyon methods` into README.md between the markers";
+  for (const std::string& m : method_names()) EXPECT_NE(r.output.find("`" + m + "`"), std::string::npos) << m;
+}
+
+TEST_F(Cli, UnknownMethodAndSearchNamesListTheRegisteredOnes) {
+  const Result m = run("register a.pcd b.pcd --method nope");
+  EXPECT_NE(m.status, 0);
+  EXPECT_NE(m.output.find(method_list()), std::string::npos) << m.output;
+  const auto seq = make_sequence(2);
+  const Result s = run("odometry " + seq.string() + " --backend cpu --method ndt-omp --ndt-search nope -o " +
+                       test::temp_dir("cli_search").string());
+  EXPECT_NE(s.status, 0);
+  EXPECT_NE(s.output.find("kdtree, direct26, direct7, direct1"), std::string::npos) << s.output;
+}
+
 TEST_F(Cli, OdometryWritesTrajectoriesTimesAndSummary) {
   const auto seq = make_sequence(6);
   const auto out = test::temp_dir("cli_out");
-  for (const char* method : {"gicp", "vgicp"}) {
+  for (const std::string& method : method_names()) {
     const Result r = run("odometry " + seq.string() + " --backend cpu --method " + method + " -o " + (out / method).string());
     ASSERT_EQ(r.status, 0) << r.output;
     for (const char* f : {"poses_kitti.txt", "poses_tum.txt", "frames.csv", "summary.json"})
@@ -58,7 +87,12 @@ TEST_F(Cli, OdometryWritesTrajectoriesTimesAndSummary) {
     EXPECT_EQ(s["frames"], 6);
     EXPECT_EQ(s["parameters"]["method"], method);
     EXPECT_TRUE(s["canyon"].contains("git_revision"));
-    EXPECT_LT(s["accuracy"]["rpe_translation_m"]["rmse"].get<double>(), 0.02) << method;
+    // This street runs 1 m a frame along walls and ground with little else: G-ICP's covariances keep the
+    // along-street constraint, while NDT's 1 m voxel Gaussians and point-to-point ICP stay near the guess
+    // (measured RPE 1.0 m and 0.31 m). Their accuracy is tested on the street scene, the real pair and KITTI.
+    if (find_method(method).factor == FactorKind::kGicp) {
+      EXPECT_LT(s["accuracy"]["rpe_translation_m"]["rmse"].get<double>(), 0.02) << method;
+    }
     EXPECT_TRUE(s["time_ms"].contains("total"));
     // frames.csv: a header and one row per frame.
     std::ifstream csv(out / method / "frames.csv");

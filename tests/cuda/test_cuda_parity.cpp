@@ -8,8 +8,10 @@
 
 #include "core/math/distance.hpp"
 #include "core/math/gicp_factor.hpp"
+#include "core/math/ndt_factor.hpp"
 #include "core/math/se3.hpp"
 #include "core/math/voxel_key.hpp"
+#include "core/registration/euler_chart.hpp"
 #include "cpu/cpu_backend.hpp"
 #include "cpu/cpu_types.hpp"
 #include "cpu/kdtree.hpp"
@@ -153,24 +155,32 @@ TEST(CudaParity, VoxelMapsMatchTheCpu) {
         pa.push_back({on_cpu[1].get(), moved});
         pb.push_back({on_gpu[1].get(), moved});
       }
-      const TargetParams params{TargetKind::kVoxelMap, resolution};
-      const auto ta = cpu.build_target(pa, params);
-      const auto tb = gpu.build_target(pb, params);
-      const cpu::GaussianVoxelMap& a = dynamic_cast<const cpu::CpuVoxelMapTarget&>(*ta).map;
-      const cuda::VoxelMapContents b = gpu.download_voxel_map(*tb);
-      ASSERT_EQ(tb->size(), a.size());
-      ASSERT_EQ(b.keys, a.keys);
-      ASSERT_EQ(b.counts, a.counts);
-      double worst_mean = 0.0, worst_cov = 0.0;
-      for (std::size_t v = 0; v < a.size(); ++v) {
-        const Vec3f d = b.means[v] - a.means[v];
-        worst_mean = std::max({worst_mean, double(std::fabs(d.x)), double(std::fabs(d.y)), double(std::fabs(d.z))});
-        worst_cov = std::max(worst_cov, test::relative_frobenius(b.covariances[v], a.covariances[v]));
+      for (const TargetKind kind : {TargetKind::kVoxelMap, TargetKind::kNdtVoxelMap}) {
+        const TargetParams params{kind, resolution};
+        const auto ta = cpu.build_target(pa, params);
+        const auto tb = gpu.build_target(pb, params);
+        const cpu::GaussianVoxelMap& a = dynamic_cast<const cpu::CpuVoxelMapTarget&>(*ta).map;
+        const cuda::VoxelMapContents b = gpu.download_voxel_map(*tb);
+        ASSERT_EQ(tb->size(), a.size());
+        ASSERT_EQ(b.keys, a.keys);
+        ASSERT_EQ(b.counts, a.counts);
+        double worst_mean = 0.0, worst_cov = 0.0;
+        std::size_t identical = 0;
+        for (std::size_t v = 0; v < a.size(); ++v) {
+          const Vec3f d = b.means[v] - a.means[v];
+          worst_mean = std::max({worst_mean, double(std::fabs(d.x)), double(std::fabs(d.y)), double(std::fabs(d.z))});
+          const bool zero = a.covariances[v].xx == 0 && b.covariances[v].xx == 0;  // an NDT voxel the score skips
+          if (!zero) worst_cov = std::max(worst_cov, test::relative_frobenius(b.covariances[v], a.covariances[v]));
+          identical += std::memcmp(&a.means[v], &b.means[v], sizeof(Vec3f)) == 0 &&
+                       std::memcmp(&a.covariances[v], &b.covariances[v], sizeof(Sym3f)) == 0;
+        }
+        EXPECT_LE(worst_mean, 1e-5);
+        EXPECT_LE(worst_cov, 1e-4);
+        std::printf("%s map %.1f m, %d part(s): %6zu voxels (%zu bit-identical), max mean difference %.2g m, "
+                    "covariance %.2g\n",
+                    kind == TargetKind::kVoxelMap ? "VGICP" : "NDT  ", resolution, parts, a.size(), identical,
+                    worst_mean, worst_cov);
       }
-      EXPECT_LE(worst_mean, 1e-5);
-      EXPECT_LE(worst_cov, 1e-4);
-      std::printf("voxel map %.1f m, %d part(s): %6zu voxels, max mean difference %.2g m, covariance %.2g\n",
-                  resolution, parts, a.size(), worst_mean, worst_cov);
     }
   }
 }
@@ -184,13 +194,17 @@ Vector6d sum_abs_b(const TargetKind kind, const BackendTarget& cpu_target, const
     LinearSystem6 one;
     clear(one);
     const Vec3f p = source.points[i];
-    if (kind == TargetKind::kVoxelMap) {
+    if (kind != TargetKind::kKdTree) {
       const cpu::GaussianVoxelMap& map = dynamic_cast<const cpu::CpuVoxelMapTarget&>(cpu_target).map;
-      const NeighborOffsets offsets = make_neighbor_offsets(params.neighbor_voxels);
+      const VoxelSearch search = voxel_search(params, map.resolution);
       const VoxelCoord c = voxel_coord(apply(T, p), 1.0f / map.resolution);
-      for (int o = 0; o < offsets.count; ++o) {
-        const int64_t v = map.find(voxel_key(c + offsets.offset[o]));
-        if (v >= 0) {
+      for (int o = 0; o < search.offsets.count; ++o) {
+        const int64_t v = map.find(voxel_key(c + search.offsets.offset[o]));
+        if (v < 0 || !(squared_norm(apply(T, p) - map.means[v]) <= search.max_squared_distance)) continue;
+        if (params.factor == FactorKind::kNdt) {
+          accumulate_ndt_factor(T, params.ndt_derivatives, p, map.means[v], map.covariances[v], params.ndt_constants,
+                                one);
+        } else {
           accumulate_gicp_factor(T, p, source.covariances[i], map.means[v], map.covariances[v], params.kernel, one);
         }
       }
@@ -218,6 +232,7 @@ struct LinearizeCase {
   FactorKind factor;
   int neighbor_voxels;
   float huber;
+  NdtSearch ndt_search = NdtSearch::kDirect7;
 };
 
 TEST(CudaParity, LinearSystemsMatchTheCpuAwayFromTheOptimum) {
@@ -232,6 +247,10 @@ TEST(CudaParity, LinearSystemsMatchTheCpuAwayFromTheOptimum) {
       {"vgicp 7 voxels, huber", TargetKind::kVoxelMap, FactorKind::kGicp, 7, 1.0f},
       {"gicp", TargetKind::kKdTree, FactorKind::kGicp, 1, 0.0f},
       {"icp", TargetKind::kKdTree, FactorKind::kPointToPoint, 1, 0.0f},
+      {"ndt kdtree", TargetKind::kNdtVoxelMap, FactorKind::kNdt, 1, 0.0f, NdtSearch::kKdTree},
+      {"ndt direct26", TargetKind::kNdtVoxelMap, FactorKind::kNdt, 1, 0.0f, NdtSearch::kDirect26},
+      {"ndt direct7", TargetKind::kNdtVoxelMap, FactorKind::kNdt, 1, 0.0f, NdtSearch::kDirect7},
+      {"ndt direct1", TargetKind::kNdtVoxelMap, FactorKind::kNdt, 1, 0.0f, NdtSearch::kDirect1},
   };
   // Pairs: each synthetic sweep against the other, and the real pair.
   for (std::size_t t = 0; t + 1 < scans.size(); t += 2) {
@@ -251,6 +270,9 @@ TEST(CudaParity, LinearSystemsMatchTheCpuAwayFromTheOptimum) {
       cp.factor = lc.factor;
       cp.neighbor_voxels = lc.neighbor_voxels;
       cp.kernel = RobustKernel{lc.huber};
+      cp.ndt_search = lc.ndt_search;
+      cp.ndt_constants = ndt_score_constants(0.55, 1.0);
+      cp.ndt_derivatives = euler_derivatives(euler_coordinates(pose_off_optimum()));
       const LinearSystem6 a = cpu.linearize(*target_cpu, *sc, T, cp);
       const LinearSystem6 b = gpu.linearize(*target_gpu, *sg, T, cp);
       EXPECT_EQ(a.inliers, b.inliers) << scans[t].name << " " << lc.name;

@@ -10,6 +10,7 @@
 #include "core/io/sequence.hpp"
 #include "core/odometry/odometry.hpp"
 #include "core/odometry/register_scans.hpp"
+#include "core/registration/methods.hpp"
 #include "cpu/cpu_backend.hpp"
 #include "tests/cuda/cuda_test_support.hpp"
 #include "tests/support/pose_error.hpp"
@@ -20,7 +21,7 @@
 namespace canyon {
 namespace {
 
-// Gauss-Newton for exactly `iterations` steps: no convergence test, no damping decisions to flip.
+// Exactly `iterations` steps: no convergence test, no damping decisions to flip (NDT keeps its line search).
 OdometryParams fixed_iterations(const std::string& method, int iterations) {
   OdometryParams p;
   p.method = method;
@@ -28,7 +29,18 @@ OdometryParams fixed_iterations(const std::string& method, int iterations) {
   p.solver.max_iterations = iterations;
   p.solver.rotation_epsilon = 0.0;
   p.solver.translation_epsilon = 0.0;
+  p.ndt.solver.max_iterations = iterations;
+  p.ndt.solver.transformation_epsilon = 1e-12;
   return p;
+}
+
+// The registry's methods, point-to-point ICP left out where `with_icp` is false.
+std::vector<std::string> methods(bool with_icp) {
+  std::vector<std::string> out;
+  for (const Method& m : registered_methods()) {
+    if ((with_icp || m.factor != FactorKind::kPointToPoint) && runs_on(m, "cuda")) out.push_back(m.name);
+  }
+  return out;
 }
 
 std::pair<PointCloud, PointCloud> registration_pair() {
@@ -46,7 +58,7 @@ TEST(CudaRegistration, FinalPoseMatchesTheCpuAfterTheSameIterations) {
   cpu::CpuBackend cpu;
   cuda::CudaBackend gpu(0, 0);
   const auto [target, source] = registration_pair();
-  for (const char* method : {"vgicp", "gicp", "icp"}) {
+  for (const std::string& method : methods(true)) {
     const OdometryParams params = fixed_iterations(method, 10);
     const RegistrationResult a = register_scans(cpu, target, source, Eigen::Isometry3d::Identity(), params);
     const RegistrationResult b = register_scans(gpu, target, source, Eigen::Isometry3d::Identity(), params);
@@ -54,7 +66,7 @@ TEST(CudaRegistration, FinalPoseMatchesTheCpuAfterTheSameIterations) {
     EXPECT_EQ(a.iterations, b.iterations) << method;
     EXPECT_LT(e.translation, 1e-5) << method;
     EXPECT_LT(e.rotation_deg, 1e-4) << method;
-    std::printf("%-5s %2d iterations: GPU vs CPU %.3g m, %.3g deg (%zu inliers)\n", method, b.iterations,
+    std::printf("%-7s %2d iterations: GPU vs CPU %.3g m, %.3g deg (%zu inliers)\n", method.c_str(), b.iterations,
                 e.translation, e.rotation_deg, b.inliers);
   }
 }
@@ -62,7 +74,7 @@ TEST(CudaRegistration, FinalPoseMatchesTheCpuAfterTheSameIterations) {
 TEST(CudaRegistration, RepeatedRunsAreBitIdentical) {
   CANYON_REQUIRE_GPU();
   const auto [target, source] = registration_pair();
-  for (const char* method : {"vgicp", "gicp"}) {
+  for (const std::string& method : methods(false)) {
     OdometryParams params;
     params.method = method;
     cuda::CudaBackend first(0, 0);
@@ -114,7 +126,7 @@ TEST(CudaRegistration, KittiOdometryMatchesTheCpu) {
     std::snprintf(name, sizeof(name), "%06d.bin", i);
     frames.push_back(read_scan(test::data_dir() / "kitti_hdl64_seq8/velodyne" / name));
   }
-  for (const char* method : {"vgicp", "gicp"}) expect_same_odometry(frames, method, "KITTI HDL-64E");
+  for (const std::string& method : methods(false)) expect_same_odometry(frames, method, "KITTI HDL-64E");
 }
 
 TEST(CudaRegistration, SimulatedDriveOdometryMatchesTheCpu) {
@@ -130,7 +142,7 @@ TEST(CudaRegistration, SimulatedDriveOdometryMatchesTheCpu) {
     sweep.seed = uint32_t(100 + i);
     frames.push_back(test::scan_scene(scene, T, sweep));
   }
-  for (const char* method : {"vgicp", "gicp"}) expect_same_odometry(frames, method, "simulated HDL-32E drive");
+  for (const std::string& method : methods(false)) expect_same_odometry(frames, method, "simulated HDL-32E drive");
 }
 
 }  // namespace

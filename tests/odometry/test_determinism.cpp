@@ -1,6 +1,8 @@
 // Poses are bit-identical with 1, 2 and 3 threads: the OpenMP backend sums over fixed chunks in a fixed order.
 #include <gtest/gtest.h>
 
+#include "core/registration/methods.hpp"
+
 #include "core/odometry/odometry.hpp"
 #include "cpu/cpu_backend.hpp"
 #include "tests/support/synthetic_scene.hpp"
@@ -28,7 +30,7 @@ Trajectory drive(int threads, const std::string& method, bool scan_to_model) {
 }
 
 TEST(Determinism, PosesBitIdenticalForAnyThreadCount) {
-  for (const std::string method : {"icp", "gicp", "vgicp"}) {
+  for (const std::string& method : method_names()) {
     for (bool s2m : {false, true}) {
       const Trajectory a = drive(1, method, s2m), b = drive(2, method, s2m), c = drive(3, method, s2m);
       for (std::size_t i = 0; i < a.size(); ++i) {

@@ -10,6 +10,7 @@
 #include "core/io/trajectory_io.hpp"
 #include "core/math/se3.hpp"
 #include "core/odometry/run_sequence.hpp"
+#include "core/registration/methods.hpp"
 #include "tests/support/backends.hpp"
 #include "tests/support/test_data.hpp"
 
@@ -84,15 +85,21 @@ TEST_P(KittiConsistency, WithinPeerMedian) {
   EXPECT_LT(rmse_r, 0.1);
 }
 
+// Every registered method but point-to-point ICP, whose bias on these scans is above the peers' spread.
 std::vector<std::pair<std::string, std::string>> cases() {
   std::vector<std::pair<std::string, std::string>> out;
-  for (const auto& b : test::test_backends())
-    for (const char* m : {"gicp", "vgicp"}) out.emplace_back(m, b);
+  for (const Method& m : registered_methods()) {
+    if (m.factor == FactorKind::kPointToPoint) continue;
+    for (const auto& b : test::test_backends()) {
+      if (runs_on(m, b)) out.emplace_back(m.name, b);
+    }
+  }
   return out;
 }
 
-INSTANTIATE_TEST_SUITE_P(MethodsByBackend, KittiConsistency, testing::ValuesIn(cases()),
-                         [](const auto& info) { return info.param.first + "_" + info.param.second; });
+INSTANTIATE_TEST_SUITE_P(MethodsByBackend, KittiConsistency, testing::ValuesIn(cases()), [](const auto& info) {
+  return test::identifier(info.param.first + "_" + info.param.second);
+});
 
 }  // namespace
 }  // namespace canyon

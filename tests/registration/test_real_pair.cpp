@@ -6,6 +6,7 @@
 #include <random>
 
 #include "core/odometry/register_scans.hpp"
+#include "core/registration/methods.hpp"
 #include "tests/support/backends.hpp"
 #include "tests/support/pose_error.hpp"
 #include "tests/support/real_pair.hpp"
@@ -81,15 +82,22 @@ TEST_P(RealPairRegistration, PlyCopyAlignsTheSame) {
   EXPECT_LT(e.rotation_deg, 1e-5);
 }
 
+// Every registered method but point-to-point ICP, which is not meant to converge from 10 degrees off.
 std::vector<Case> cases() {
   std::vector<Case> out;
-  for (const std::string& b : test::test_backends())
-    for (const std::string m : {"gicp", "vgicp"}) out.push_back({m, b});
+  for (const Method& m : registered_methods()) {
+    if (m.factor == FactorKind::kPointToPoint) continue;
+    for (const std::string& b : test::test_backends()) {
+      if (runs_on(m, b)) out.push_back({m.name, b});
+    }
+  }
   return out;
 }
 
 INSTANTIATE_TEST_SUITE_P(MethodsByBackend, RealPairRegistration, testing::ValuesIn(cases()),
-                         [](const testing::TestParamInfo<Case>& i) { return i.param.method + "_" + i.param.backend; });
+                         [](const testing::TestParamInfo<Case>& i) {
+                           return test::identifier(i.param.method + "_" + i.param.backend);
+                         });
 
 }  // namespace
 }  // namespace canyon

@@ -2,7 +2,6 @@
 // registered to the target from the truth perturbed by up to 0.3 m and 3 degrees.
 #include <gtest/gtest.h>
 
-#include <cctype>
 #include <random>
 
 #include "core/odometry/register_scans.hpp"
@@ -28,9 +27,7 @@ void PrintTo(const Case& c, std::ostream* os) {
 }
 
 std::string case_name(const testing::TestParamInfo<Case>& info) {
-  std::string method = info.param.method;
-  for (char& ch : method) ch = std::isalnum(static_cast<unsigned char>(ch)) ? ch : '_';
-  return method + "_" + info.param.backend + (info.param.noise > 0 ? "_noisy" : "_exact");
+  return test::identifier(info.param.method) + "_" + info.param.backend + (info.param.noise > 0 ? "_noisy" : "_exact");
 }
 
 class SyntheticRegistration : public testing::TestWithParam<Case> {};

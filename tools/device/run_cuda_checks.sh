@@ -21,9 +21,9 @@ if [[ "$what" == tests || "$what" == all ]]; then
   for t in test_cuda_host test_cuda_backend; do
     timeout 180 "$bin/$t" 2>&1 | tee "$out/$t.log" | grep -vE '^\[ *(RUN|OK) *\]' || status=1
   done
-  for t in test_real_pair; do
+  for t in test_real_pair test_synthetic_registration test_kitti_consistency; do
     [[ -x "$bin/$t" ]] || continue
-    timeout 60 "$bin/$t" --gtest_filter='*cuda*' 2>&1 | tee "$out/$t.log" | grep -E 'PASSED|FAILED|Failure|SKIPPED' || status=1
+    timeout 120 "$bin/$t" --gtest_filter='*cuda*' 2>&1 | tee "$out/$t.log" | grep -E 'PASSED|FAILED|Failure|SKIPPED' || status=1
   done
 fi
 if [[ "$what" == bench || "$what" == all ]]; then

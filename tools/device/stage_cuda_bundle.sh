@@ -5,14 +5,15 @@
 # Usage: tools/device/stage_cuda_bundle.sh [BUILD_DIR] [DATA_DIR]
 set -euo pipefail
 repo="$(cd "$(dirname "$0")/../.." && pwd)"
-build="${1:-$repo/build-cuda}"
+build="${1:-$repo/build}"
 data="${2:-${CANYON_DATA:-$repo/../shared/data}}"
 bundle="$repo/device"
 
 rm -rf "$bundle"
 mkdir -p "$bundle/bin" "$bundle/lib" "$bundle/data/small_gicp_pair" "$bundle/data/kitti_hdl64_seq8"
 binaries=(tests/cuda/test_cuda_host tests/cuda/test_cuda_backend benchmarks/cuda/bench_cuda)
-for extra in tests/registration/test_real_pair; do
+for extra in tests/registration/test_real_pair tests/registration/test_synthetic_registration \
+  tests/odometry/test_kitti_consistency; do
   [[ -x "$build/$extra" ]] && binaries+=("$extra")
 done
 for b in "${binaries[@]}"; do

@@ -1,9 +1,12 @@
-// pcl::GeneralizedIterativeClosestPoint beside canyon's G-ICP on the same clouds: the real HDL-32E pair
+// PCL's G-ICP and NDT beside canyon's, in one process. First pcl::GeneralizedIterativeClosestPoint beside
+// canyon's G-ICP on the same clouds: the real HDL-32E pair
 // (fast_gicp_pair) and the consecutive KITTI HDL-64E pairs (kitti_hdl64_seq8). Both get the same raw scans,
 // a 0.25 m voxel grid, k = 10 and a 1 m correspondence limit; each is timed per new frame (downsampling,
 // covariances, registration and the new frame's search structure) in this one process, taking turns, so that
 // both run under the same load. PCL 1.13's G-ICP is single-threaded; canyon runs at 1 and 2 threads.
-// Usage: bench_pcl_gicp [DATA_DIR] [REPEATS]
+// Then pcl::NormalDistributionsTransform beside canyon's ndt and ndt-omp on the real pair, each frame: voxel
+// grid, align against the previous frame's voxel distributions, the new frame's own distributions.
+// Usage: bench_pcl [DATA_DIR] [REPEATS]
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -16,6 +19,7 @@
 #include "benchmarks/registration/data_root.hpp"
 #include "benchmarks/registration/frame_step.hpp"
 #include "benchmarks/registration/pcl_gicp_step.hpp"
+#include "benchmarks/registration/pcl_ndt_step.hpp"
 #include "benchmarks/registration/steady_heap.hpp"
 #include "benchmarks/registration/timing_summary.hpp"
 #include "core/io/scan_io.hpp"
@@ -112,6 +116,56 @@ PairTiming time_pair(const Pair& pair, const Eigen::Isometry3d& guess, int repea
   return out;
 }
 
+
+// NDT on the real pair from the identity: canyon's ndt and ndt-omp at 1 and 2 threads and PCL's NDT
+// (single-threaded), taking turns frame by frame.
+void time_ndt(const Pair& pair, int repeats) {
+  PclNdt pcl{PclNdtSettings{}};
+  pcl.set_target(xyz_of(pair.target));
+  const std::vector<float> source = xyz_of(pair.source);
+  const char* methods[2] = {"ndt", "ndt-omp"};
+  cpu::CpuBackend backends[2] = {cpu::CpuBackend(1), cpu::CpuBackend(2)};
+  std::vector<std::unique_ptr<FrameStep>> steps;
+  std::vector<std::unique_ptr<BackendTarget>> targets;
+  for (const char* m : methods) {
+    for (auto& b : backends) {
+      OdometryParams params;
+      params.method = m;
+      steps.push_back(std::make_unique<FrameStep>(b, params));
+      targets.push_back(prepare_target(*steps.back(), pair.target));
+    }
+  }
+  std::vector<std::vector<double>> ms(steps.size());
+  std::vector<TimedFrame> last(steps.size());
+  std::vector<double> pcl_total, pcl_align;
+  PclNdtStep pcl_last;
+  for (int r = 0; r < kWarmup + repeats; ++r) {
+    for (std::size_t k = 0; k < steps.size(); ++k) {
+      last[k] = run_frame_step(*steps[k], *targets[k], pair.source, Eigen::Isometry3d::Identity());
+      if (r >= kWarmup) ms[k].push_back(last[k].times.total);
+    }
+    pcl_last = pcl.step(source, to_row_major(Eigen::Isometry3d::Identity()), true);
+    if (r >= kWarmup) {
+      pcl_total.push_back(pcl_last.total_ms);
+      pcl_align.push_back(pcl_last.align_ms);
+    }
+  }
+  const Eigen::Isometry3d pcl_pose = from_row_major(pcl_last.T_target_source);
+  std::printf("\nNDT on the %s pair (resolution 1 m, step 0.1; PCL at epsilon 1e-4, since at its usual 0.01 it\n"
+              "stops after one step): median ms per new frame over %d repeats, pose against PCL's\n\n",
+              pair.name.c_str(), repeats);
+  std::printf("%-22s %8s %8s %6s %8s %8s\n", "", "1 thread", "2 thr", "iters", "vs PCL cm", "deg");
+  for (int m = 0; m < 2; ++m) {
+    const test::PoseError e = test::pose_error(pcl_pose, last[2 * m].T_target_source);
+    std::printf("canyon %-15s %8.2f %8.2f %6d %8.2f %8.3f\n", methods[m], summarize(ms[2 * m]).median,
+                summarize(ms[2 * m + 1]).median, last[2 * m].iterations, 100 * e.translation, e.rotation_deg);
+  }
+  std::printf("pcl::NDT (align %.1f) %8.2f %8s %6d\n", summarize(pcl_align).median, summarize(pcl_total).median, "-",
+              pcl_last.iterations);
+  std::printf("PCL / canyon at 1 thread: ndt %.1fx, ndt-omp %.1fx\n", summarize(pcl_total).median / summarize(ms[0]).median,
+              summarize(pcl_total).median / summarize(ms[2]).median);
+}
+
 std::vector<Pair> load_pairs(const std::filesystem::path& data) {
   std::vector<Pair> pairs;
   pairs.push_back({"real HDL-32E", read_scan(data / "fast_gicp_pair/251370668.pcd"),
@@ -166,6 +220,7 @@ int run(int argc, char** argv) {
         " %.1f at 2; PCL %.1f (%.1f)\n",
         kitti_pairs, fps(0), fps(1), fps(2), fps(3), fps(4));
   }
+  time_ndt(pairs.front(), repeats);
   return 0;
 }
 
@@ -177,7 +232,7 @@ int main(int argc, char** argv) {
   try {
     return canyon::bench::run(argc, argv);
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "bench_pcl_gicp: %s\n", e.what());
+    std::fprintf(stderr, "bench_pcl: %s\n", e.what());
     return 1;
   }
 }
