@@ -33,13 +33,14 @@ void write_frames_csv(const std::filesystem::path& path, const std::vector<Frame
   if (!f) throw InputError("cannot write " + path.string());
   std::fprintf(f.get(), "frame,stamp,raw_points,points");
   for (const char* s : kStageNames) std::fprintf(f.get(), ",%s_ms", s);
-  std::fprintf(f.get(), ",iterations,inliers,error,converged,min_eig_rotation,min_eig_translation,keyframe\n");
+  std::fprintf(f.get(), ",iterations,inliers,error,converged,min_eig_rotation,min_eig_translation,keyframe,stop\n");
   for (const auto& r : frames) {
     std::fprintf(f.get(), "%zu,%.9f,%zu,%zu", r.index, r.stamp, r.raw_points, r.points);
     for (int s = 0; s < int(kStageNames.size()); ++s) std::fprintf(f.get(), ",%.4f", stage_value(r.times, s));
     const RegistrationResult& g = r.registration;
-    std::fprintf(f.get(), ",%d,%zu,%.9g,%d,%.9g,%.9g,%d\n", g.iterations, g.inliers, g.error, g.converged ? 1 : 0,
-                 g.min_eigenvalue_rotation, g.min_eigenvalue_translation, r.keyframe ? 1 : 0);
+    std::fprintf(f.get(), ",%d,%zu,%.9g,%d,%.9g,%.9g,%d,%s\n", g.iterations, g.inliers, g.error, g.converged ? 1 : 0,
+                 g.min_eigenvalue_rotation, g.min_eigenvalue_translation, r.keyframe ? 1 : 0,
+                 g.stop.empty() ? "-" : g.stop.c_str());
   }
 }
 

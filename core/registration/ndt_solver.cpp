@@ -32,14 +32,23 @@ RegistrationResult align_ndt(Backend& backend, const BackendTarget& target, cons
   Vector6d p = euler_coordinates(initial_guess);
   LinearSystem6 system = evaluate(p);
 
+  result.stop = "iteration cap";
   for (int iteration = 0; iteration < params.max_iterations; ++iteration) {
-    if (system.inliers == 0 || !finite(system)) break;  // nothing scores: keep the last pose
+    if (system.inliers == 0) {  // nothing scores: keep the last pose
+      result.stop = "no target voxel scores the scan";
+      break;
+    }
+    if (!finite(system)) {
+      result.stop = "non-finite score";
+      break;
+    }
     const Matrix6d H = to_matrix(system);
     const Vector6d b = to_vector(system);
     Vector6d direction = Eigen::JacobiSVD<Matrix6d>(H, Eigen::ComputeFullU | Eigen::ComputeFullV).solve(-b);
     const double newton_length = direction.norm();
     if (!(newton_length > 0.0) || !std::isfinite(newton_length)) {
       result.converged = newton_length == 0.0;
+      result.stop = result.converged ? "converged" : "singular Hessian";
       break;
     }
     direction /= newton_length;
@@ -70,6 +79,7 @@ RegistrationResult align_ndt(Backend& backend, const BackendTarget& target, cons
                            : delta.norm() < params.transformation_epsilon && newton_length < params.step_size;
     if (small) {
       result.converged = true;
+      result.stop = "converged";
       break;
     }
   }

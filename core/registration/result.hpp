@@ -1,5 +1,6 @@
 #pragma once
 #include <Eigen/Geometry>
+#include <string>
 
 #include "core/math/linear_system.hpp"
 #include "core/math/se3.hpp"
@@ -14,6 +15,9 @@ struct RegistrationResult {
   int iterations = 0;
   std::size_t inliers = 0;
   bool converged = false;
+  // Why the solver stopped: "converged", "iteration cap", or the reason it could not go on (too few
+  // correspondences, no target voxel scoring the scan, a singular system). Empty when nothing was solved.
+  std::string stop;
   // Degeneracy signals: the smallest eigenvalues of the rotation and translation blocks of H. A value near
   // zero means some rotation or translation is not constrained by the scene (a corridor, a single plane).
   double min_eigenvalue_rotation = 0.0;

@@ -40,21 +40,29 @@ RegistrationResult align_gauss_newton(Backend& backend, const BackendTarget& tar
   LinearSystem6 system = backend.linearize(target, source, to_rigidf(T), correspondence);
   double lambda = solver.initial_lambda;
 
+  result.stop = "iteration cap";
   for (int iteration = 0; iteration < solver.max_iterations; ++iteration) {
     if (!finite(system)) throw InputError("registration produced a non-finite system (NaN in the input?)");
-    if (system.inliers < 6) break;  // fewer correspondences than unknowns: keep the last pose
+    if (system.inliers < 6) {  // fewer correspondences than unknowns: keep the last pose
+      result.stop = "fewer than 6 correspondences";
+      break;
+    }
     const Matrix6d H = to_matrix(system);
     const Vector6d b = to_vector(system);
     result.iterations = iteration + 1;
 
     if (!solver.levenberg_marquardt) {
       const Vector6d dx = H.ldlt().solve(-b);
-      if (!dx.allFinite()) break;
+      if (!dx.allFinite()) {
+        result.stop = "singular system";
+        break;
+      }
       T = orthonormalized(T * se3_exp(dx));
       if (small_update(dx, solver)) {
         // The step is below the thresholds: H and b from one step earlier describe this pose as well, so
         // the final pose costs no further linearisation.
         result.converged = true;
+        result.stop = "converged";
         break;
       }
       system = backend.linearize(target, source, to_rigidf(T), correspondence);
@@ -85,6 +93,7 @@ RegistrationResult align_gauss_newton(Backend& backend, const BackendTarget& tar
       // Either the update fell below the thresholds, or no step, however damped, lowers the error: a
       // minimum to the resolution of the float residuals.
       result.converged = true;
+      result.stop = "converged";
       break;
     }
   }

@@ -6,6 +6,7 @@
 
 #include "core/odometry/register_scans.hpp"
 #include "core/registration/methods.hpp"
+#include "cpu/cpu_backend.hpp"
 #include "tests/support/backends.hpp"
 #include "tests/support/pose_error.hpp"
 #include "tests/support/synthetic_scene.hpp"
@@ -94,6 +95,27 @@ Tolerance tolerance(const Method& m) {
   if (m.factor == FactorKind::kPointToPoint) return {0.1, 0.5, 0.1, 0.5};
   if (m.factor == FactorKind::kNdt) return {0.005, 0.03, 0.005, 0.03};
   return {0.02, 0.2, 0.03, 0.3};
+}
+
+// NDT voxels need ndt.min_points_per_voxel points: with 5 cm voxels over a 25 cm leaf none qualifies, and the
+// registration must stop unconverged at the guess, saying why, never with a NaN pose.
+TEST(NdtBadInput, NoUsableVoxelLeavesTheGuessWithAReason) {
+  const test::SyntheticScene scene = test::make_street_scene(7);
+  const PointCloud target = test::scan_scene(scene, Eigen::Isometry3d::Identity(), test::SweepParams{});
+  cpu::CpuBackend backend(2);
+  for (const std::string method : {"ndt", "ndt-omp"}) {
+    OdometryParams params;
+    params.method = method;
+    params.voxel_resolution = 0.05f;
+    Eigen::Isometry3d guess = Eigen::Isometry3d::Identity();
+    guess.translation() = Eigen::Vector3d(0.3, 0.1, 0.0);
+    const RegistrationResult r = register_scans(backend, target, target, guess, params);
+    EXPECT_FALSE(r.converged) << method;
+    EXPECT_EQ(r.stop, "no target voxel scores the scan") << method;
+    EXPECT_EQ(r.inliers, 0u) << method;
+    EXPECT_TRUE(r.T_target_source.matrix().allFinite()) << method;
+    EXPECT_LT((r.T_target_source.translation() - guess.translation()).norm(), 1e-9) << method;
+  }
 }
 
 std::vector<Case> cases() {
