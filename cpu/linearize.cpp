@@ -22,18 +22,22 @@ LinearSystem6 linearize_nearest(const CpuKdTreeTarget& target, const PointCloud&
 }
 
 // Every source point against the voxels `search` visits around it (and, with a distance bound, whose means
-// lie within it).
-template <typename Factor>
+// lie within it). prepare(i, moved) computes what point i brings to all its voxels; add(point, v, acc) adds
+// one pair.
+template <typename Prepare, typename Add>
 LinearSystem6 linearize_voxels(const GaussianVoxelMap& map, const PointCloud& source, const Rigidf& T,
-                               const VoxelSearch& search, int threads, Factor factor) {
+                               const VoxelSearch& search, int threads, Prepare prepare, Add add) {
   const float inv = 1.0f / map.resolution;
   return fixed_chunk_reduce(int64_t(source.size()), threads, [&](int64_t i, LinearSystem6& acc) {
     const Vec3f moved = apply(T, source.points[i]);
     const VoxelCoord c = voxel_coord(moved, inv);
+    bool prepared = false;
+    decltype(prepare(i, moved)) point{};
     for (int o = 0; o < search.offsets.count; ++o) {
       const int64_t v = map.find(voxel_key(c + search.offsets.offset[o]));
       if (v < 0 || !(squared_norm(moved - map.means[v]) <= search.max_squared_distance)) continue;
-      factor(i, uint32_t(v), acc);
+      if (!prepared) point = prepare(i, moved), prepared = true;
+      add(point, uint32_t(v), acc);
     }
   });
 }
@@ -66,15 +70,22 @@ LinearSystem6 linearize(const BackendTarget& target, const PointCloud& source, c
     const VoxelSearch search = voxel_search(params, m.resolution);
     if (params.factor == FactorKind::kGicp && !vm->ndt) {
       require_covariances(source.has_covariances(), "VGICP needs source covariances");
-      return linearize_voxels(m, source, T, search, threads, [&](int64_t i, uint32_t v, LinearSystem6& acc) {
+      const auto prepare = [](int64_t i, Vec3f) { return i; };
+      return linearize_voxels(m, source, T, search, threads, prepare, [&](int64_t i, uint32_t v, LinearSystem6& acc) {
         accumulate_gicp_factor(T, source.points[i], source.covariances[i], m.means[v], m.covariances[v], kernel, acc);
       });
     }
     if (params.factor == FactorKind::kNdt && vm->ndt) {
-      const EulerDerivatives& dR = params.ndt_derivatives;
-      const NdtScoreConstants c = params.ndt_constants;
-      return linearize_voxels(m, source, T, search, threads, [&](int64_t i, uint32_t v, LinearSystem6& acc) {
-        accumulate_ndt_factor(T, dR, source.points[i], m.means[v], m.covariances[v], c, acc);
+      struct Point {
+        Vec3f moved;
+        NdtPointDerivatives derivatives;
+      };
+      const bool hessian = params.ndt_hessian;
+      const auto prepare = [&](int64_t i, Vec3f moved) {
+        return Point{moved, ndt_point_derivatives(params.ndt_derivatives, source.points[i], hessian)};
+      };
+      return linearize_voxels(m, source, T, search, threads, prepare, [&](const Point& p, uint32_t v, LinearSystem6& acc) {
+        accumulate_ndt_factor(p.moved, p.derivatives, m.means[v], m.covariances[v], params.ndt_constants, hessian, acc);
       });
     }
   }

@@ -40,22 +40,35 @@ __global__ void __launch_bounds__(kReduceThreads)
   reduce_to_host(acc, reduce.partials, reduce.ticket, reduce.result);
 }
 
-// The two factors a voxel map pairs with, as the kernel below calls them for (source point i, voxel v).
+// The two factors a voxel map pairs with: prepare() computes once what source point i brings to all its
+// voxels, add() adds one (point, voxel) pair.
 struct GicpVoxelFactor {
   const Sym3f* source_covariances;
   RobustKernel kernel;
-  __device__ void operator()(const Rigidf& T, uint32_t i, Vec3f p, Vec3f mean, const Sym3f& cov,
-                             LinearSystem6& acc) const {
-    accumulate_gicp_factor(T, p, source_covariances[i], mean, cov, kernel, acc);
+  Rigidf T;
+  struct Point {
+    Vec3f p;
+    Sym3f covariance;
+  };
+  __device__ Point prepare(uint32_t i, Vec3f p, Vec3f) const { return Point{p, source_covariances[i]}; }
+  __device__ void add(const Point& q, Vec3f mean, const Sym3f& cov, LinearSystem6& acc) const {
+    accumulate_gicp_factor(T, q.p, q.covariance, mean, cov, kernel, acc);
   }
 };
 
 struct NdtVoxelFactor {
   EulerDerivatives derivatives;
   NdtScoreConstants constants;
-  __device__ void operator()(const Rigidf& T, uint32_t, Vec3f p, Vec3f mean, const Sym3f& inverse_cov,
-                             LinearSystem6& acc) const {
-    accumulate_ndt_factor(T, derivatives, p, mean, inverse_cov, constants, acc);
+  bool hessian;
+  struct Point {
+    Vec3f moved;
+    NdtPointDerivatives derivatives;
+  };
+  __device__ Point prepare(uint32_t, Vec3f p, Vec3f moved) const {
+    return Point{moved, ndt_point_derivatives(derivatives, p, hessian)};
+  }
+  __device__ void add(const Point& q, Vec3f mean, const Sym3f& inverse_cov, LinearSystem6& acc) const {
+    accumulate_ndt_factor(q.moved, q.derivatives, mean, inverse_cov, constants, hessian, acc);
   }
 };
 
@@ -70,12 +83,18 @@ __global__ void __launch_bounds__(kReduceThreads)
     const Vec3f p = source.points[i];
     const Vec3f moved = apply(T, p);
     const VoxelCoord c = voxel_coord(moved, inv_resolution);
+    bool prepared = false;
+    typename Factor::Point point;
     for (int o = 0; o < search.offsets.count; ++o) {
       CellRun voxel;
       if (!find_run(cells, voxel_key(c + search.offsets.offset[o]), voxel)) continue;
       const Vec3f mean = means[voxel.start];
       if (!(squared_norm(moved - mean) <= search.max_squared_distance)) continue;
-      factor(T, i, p, mean, covariances[voxel.start], acc);
+      if (!prepared) {
+        point = factor.prepare(i, p, moved);
+        prepared = true;
+      }
+      factor.add(point, mean, covariances[voxel.start], acc);
     }
   }
   reduce_to_host(acc, reduce.partials, reduce.ticket, reduce.result);
@@ -122,11 +141,11 @@ LinearSystem6 linearize_voxels(const std::shared_ptr<DeviceContext>& ctx, const 
   if (params.factor == FactorKind::kNdt) {
     linearize_voxels_kernel<<<blocks, kReduceThreads, 0, ctx->stream()>>>(
         cells, map.means.data(), map.covariances.data(), 1.0f / map.resolution, source, T, search,
-        NdtVoxelFactor{params.ndt_derivatives, params.ndt_constants}, reduce_args(*ctx, blocks));
+        NdtVoxelFactor{params.ndt_derivatives, params.ndt_constants, params.ndt_hessian}, reduce_args(*ctx, blocks));
   } else {
     linearize_voxels_kernel<<<blocks, kReduceThreads, 0, ctx->stream()>>>(
         cells, map.means.data(), map.covariances.data(), 1.0f / map.resolution, source, T, search,
-        GicpVoxelFactor{source.covariances, params.kernel}, reduce_args(*ctx, blocks));
+        GicpVoxelFactor{source.covariances, params.kernel, T}, reduce_args(*ctx, blocks));
   }
   CANYON_CUDA_CHECK_LAUNCH("linearize_voxels_kernel");
   return finish(*ctx);

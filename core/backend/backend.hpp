@@ -73,6 +73,7 @@ struct CorrespondenceParams {
   NdtSearch ndt_search = NdtSearch::kDirect7;
   NdtScoreConstants ndt_constants;
   EulerDerivatives ndt_derivatives;
+  bool ndt_hessian = true;  // false: error and b only (the line search's trials)
 };
 
 // The voxels a point of `params` pairs with in a voxel map of `resolution`.

@@ -41,13 +41,32 @@ struct EulerDerivatives {
 // Index into EulerDerivatives::second of the angles (i, j), i <= j < 3.
 CANYON_HD int euler_second_index(int i, int j) { return i == 0 ? j : (i == 1 ? 2 + j : 5); }
 
-// Adds one (point, voxel) term. `T` is T(p) in float, as PCL moves the source cloud in float; the rest runs
-// in double, as PCL's does. Returns false (adding nothing) where PCL's guard rejects the term: a weight
-// d2 exp(...) outside [0, 1] or NaN.
-CANYON_HD bool accumulate_ndt_factor(const Rigidf& T, const EulerDerivatives& dR, Vec3f source_point,
-                                     Vec3f voxel_mean, const Sym3f& voxel_inverse_covariance,
-                                     const NdtScoreConstants& c, LinearSystem6& acc) {
-  const Vec3d xt = cast_v3<double>(apply(T, source_point)) - cast_v3<double>(voxel_mean);
+// What a source point contributes to every voxel it pairs with: J's angle columns dR/dk x and, for the
+// Hessian, the second derivatives d2R/dk dl x. Computed once per point, shared by its voxels.
+struct NdtPointDerivatives {
+  Vec3d J[3];
+  Vec3d H[6];  // in EulerDerivatives::second's order
+};
+
+CANYON_HD NdtPointDerivatives ndt_point_derivatives(const EulerDerivatives& dR, Vec3f source_point,
+                                                    bool with_hessian) {
+  const Vec3d x = cast_v3<double>(source_point);
+  NdtPointDerivatives d;
+#pragma unroll
+  for (int k = 0; k < 3; ++k) d.J[k] = mul(dR.first[k], x);
+#pragma unroll
+  for (int k = 0; k < 6; ++k) d.H[k] = with_hessian ? mul(dR.second[k], x) : Vec3d{0, 0, 0};
+  return d;
+}
+
+// Adds one (point, voxel) term. `moved` is T(p) x in float, as PCL moves the source cloud in float; the rest
+// runs in double, as PCL's does. J = [dR/dk x | I], so the translation columns reduce to C^-1's entries.
+// Without the Hessian (the line search's trials) only the error and b are summed. Returns false (adding
+// nothing) where PCL's guard rejects the term: a weight d2 exp(...) outside [0, 1] or NaN.
+CANYON_HD bool accumulate_ndt_factor(Vec3f moved, const NdtPointDerivatives& d, Vec3f voxel_mean,
+                                     const Sym3f& voxel_inverse_covariance, const NdtScoreConstants& c,
+                                     bool with_hessian, LinearSystem6& acc) {
+  const Vec3d xt = cast_v3<double>(moved) - cast_v3<double>(voxel_mean);
   const Sym3d ci = cast_sym<double>(voxel_inverse_covariance);
   const Vec3d ci_xt = mul(ci, xt);
   const double e = exp(-0.5 * c.d2 * dot(xt, ci_xt));
@@ -55,34 +74,34 @@ CANYON_HD bool accumulate_ndt_factor(const Rigidf& T, const EulerDerivatives& dR
   if (!(weight >= 0.0 && weight <= 1.0)) return false;
   const double w = c.d1 * weight;
 
-  // J: the three angle columns dR/dk x, then the identity for the translation.
-  const Vec3d x = cast_v3<double>(source_point);
-  Vec3d J[6];
+  // g_i = x'^T C^-1 J_i: the angle columns, then C^-1 x' itself for the translation.
+  const double g[6] = {dot(ci_xt, d.J[0]), dot(ci_xt, d.J[1]), dot(ci_xt, d.J[2]), ci_xt.x, ci_xt.y, ci_xt.z};
 #pragma unroll
-  for (int k = 0; k < 3; ++k) J[k] = mul(dR.first[k], x);
-  J[3] = Vec3d{1, 0, 0};
-  J[4] = Vec3d{0, 1, 0};
-  J[5] = Vec3d{0, 0, 1};
-  double g[6];     // x'^T C^-1 J_i
-  Vec3d ci_J[6];   // C^-1 J_i
-#pragma unroll
-  for (int i = 0; i < 6; ++i) {
-    ci_J[i] = mul(ci, J[i]);
-    g[i] = dot(xt, ci_J[i]);
-  }
+  for (int i = 0; i < 6; ++i) acc.b[i] -= w * g[i];
+  acc.error += c.d1 * e;
+  acc.inliers += 1;
+  if (!with_hessian) return true;
+
+  // H_ij = w (-d2 g_i g_j + J_j^T C^-1 J_i + x'^T C^-1 d2(T x)/di dj); the last term lives in the angle block.
+  const Vec3d ci_J[3] = {mul(ci, d.J[0]), mul(ci, d.J[1]), mul(ci, d.J[2])};
+  const double ci_m[3][3] = {{ci.xx, ci.xy, ci.xz}, {ci.xy, ci.yy, ci.yz}, {ci.xz, ci.yz, ci.zz}};
   int idx = 0;
 #pragma unroll
   for (int i = 0; i < 6; ++i) {
 #pragma unroll
     for (int j = i; j < 6; ++j) {
-      double h = -c.d2 * g[i] * g[j] + dot(J[j], ci_J[i]);
-      if (j < 3) h += dot(ci_xt, mul(dR.second[euler_second_index(i, j)], x));
+      double h = -c.d2 * g[i] * g[j];
+      if (j < 3) {
+        h += dot(d.J[j], ci_J[i]) + dot(ci_xt, d.H[euler_second_index(i, j)]);
+      } else if (i < 3) {
+        const Vec3d& v = ci_J[i];
+        h += j == 3 ? v.x : (j == 4 ? v.y : v.z);
+      } else {
+        h += ci_m[i - 3][j - 3];
+      }
       acc.H[idx++] -= w * h;
     }
-    acc.b[i] -= w * g[i];
   }
-  acc.error += c.d1 * e;
-  acc.inliers += 1;
   return true;
 }
 

@@ -24,13 +24,14 @@ bool finite(const LinearSystem6& s) {
 RegistrationResult align_ndt(Backend& backend, const BackendTarget& target, const BackendCloud& source,
                              const Eigen::Isometry3d& initial_guess, CorrespondenceParams correspondence,
                              const NdtSolverParams& params) {
-  auto evaluate = [&](const Vector6d& p) {
+  auto evaluate = [&](const Vector6d& p, bool hessian) {
     correspondence.ndt_derivatives = euler_derivatives(p);
+    correspondence.ndt_hessian = hessian;
     return backend.linearize(target, source, to_rigidf(euler_pose(p)), correspondence);
   };
   RegistrationResult result;
   Vector6d p = euler_coordinates(initial_guess);
-  LinearSystem6 system = evaluate(p);
+  LinearSystem6 system = evaluate(p, true);
 
   result.stop = "iteration cap";
   for (int iteration = 0; iteration < params.max_iterations; ++iteration) {
@@ -59,9 +60,12 @@ RegistrationResult align_ndt(Backend& backend, const BackendTarget& target, cons
       dphi0 = -dphi0;
     }
     result.iterations = iteration + 1;
+    // As PCL: the first trial with the Hessian, later trials without, and the Hessian recomputed at the
+    // step finally taken if there were later trials.
     LinearSystem6 at_step = system;
+    int evaluations = 0;
     const auto along = [&](double a) {
-      at_step = evaluate(p + a * direction);
+      at_step = evaluate(p + a * direction, evaluations++ == 0);
       return LineSearchPoint{at_step.error, to_vector(at_step).dot(direction)};
     };
     LineSearchParams search;
@@ -71,6 +75,7 @@ RegistrationResult align_ndt(Backend& backend, const BackendTarget& target, cons
     const double step = dphi0 == 0.0 ? 0.0 : more_thuente_step({system.error, dphi0}, search, along);
     const Vector6d delta = step * direction;
     p += delta;
+    if (evaluations > 1) at_step = evaluate(p, true);
     system = step == 0.0 ? system : at_step;
     // A short step means convergence only when Newton's own step was short too: a line search that stops
     // at step_min along a poor direction (an indefinite Hessian far from the optimum) is no evidence.

@@ -202,8 +202,8 @@ Vector6d sum_abs_b(const TargetKind kind, const BackendTarget& cpu_target, const
         const int64_t v = map.find(voxel_key(c + search.offsets.offset[o]));
         if (v < 0 || !(squared_norm(apply(T, p) - map.means[v]) <= search.max_squared_distance)) continue;
         if (params.factor == FactorKind::kNdt) {
-          accumulate_ndt_factor(T, params.ndt_derivatives, p, map.means[v], map.covariances[v], params.ndt_constants,
-                                one);
+          accumulate_ndt_factor(apply(T, p), ndt_point_derivatives(params.ndt_derivatives, p, true), map.means[v],
+                                map.covariances[v], params.ndt_constants, true, one);
         } else {
           accumulate_gicp_factor(T, p, source.covariances[i], map.means[v], map.covariances[v], params.kernel, one);
         }
