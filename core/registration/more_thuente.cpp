@@ -75,7 +75,12 @@ double more_thuente_step(const LineSearchPoint& at_zero, const LineSearchParams&
   int n = 0;
   while (!closed && n < p.max_trials && !(psi(a, at.phi) <= 0 && at.dphi <= -p.nu * dphi0)) {
     const End t = open ? End{a, psi(a, at.phi), dpsi(at.dphi)} : End{a, at.phi, at.dphi};
-    a = std::clamp(next_trial(l, u, t), p.step_min, p.step_max);
+    const double next = std::clamp(next_trial(l, u, t), p.step_min, p.step_max);
+    // A trial clamped back onto the step just evaluated would give the same values, the same interval and
+    // so the same trial again until the trials run out (PCL spends all ten of them so whenever a Newton
+    // step shorter than step_min ends a registration): the answer is that step.
+    if (next == a) break;
+    a = next;
     at = evaluate(a);
     ++n;
     if (open && psi(a, at.phi) <= 0 && dpsi(at.dphi) >= 0) {

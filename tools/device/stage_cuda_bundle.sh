@@ -27,6 +27,6 @@ done | sort -u | grep -vE '/(libc|libm|libdl|librt|libpthread|ld-linux[^/]*|libs
 
 cp -r "$data/fast_gicp_pair" "$bundle/data/"
 cp "$data/small_gicp_pair/T_target_source.txt" "$data/small_gicp_pair/"*.ply "$bundle/data/small_gicp_pair/"
-cp -r "$data/kitti_hdl64_seq8/velodyne" "$bundle/data/kitti_hdl64_seq8/"
+cp -r "$data/kitti_hdl64_seq8/velodyne" "$data/kitti_hdl64_seq8/peer_estimates" "$bundle/data/kitti_hdl64_seq8/"
 chmod -R u+w "$bundle"
 du -sh "$bundle" "$bundle"/*
