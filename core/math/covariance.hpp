@@ -26,18 +26,7 @@ CANYON_HD Sym3f regularize_covariance(const Sym3d& S, CovarianceRegularization m
     const double floor_value = fmax(w[2], 1e-12) * 1e-3;
     for (int j = 0; j < 3; ++j) e[j] = fmax(w[j], floor_value);
   }
-  Sym3d out{0, 0, 0, 0, 0, 0};
-#pragma unroll
-  for (int j = 0; j < 3; ++j) {
-    const double x = V.m[j], y = V.m[3 + j], z = V.m[6 + j];
-    out.xx += e[j] * x * x;
-    out.xy += e[j] * x * y;
-    out.xz += e[j] * x * z;
-    out.yy += e[j] * y * y;
-    out.yz += e[j] * y * z;
-    out.zz += e[j] * z * z;
-  }
-  return cast_sym<float>(out);
+  return cast_sym<float>(from_eigen(V, e));
 }
 
 // Sample covariance of k points, accumulated in double relative to the query point so that float

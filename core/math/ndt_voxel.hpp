@@ -34,17 +34,7 @@ CANYON_HD bool ndt_voxel_distribution(Vec3d sum, const Sym3d& scatter, uint32_t 
   if (w[0] < floor_value) {
     w[0] = floor_value;
     if (w[1] < floor_value) w[1] = floor_value;
-    C = Sym3d{0, 0, 0, 0, 0, 0};
-#pragma unroll
-    for (int j = 0; j < 3; ++j) {
-      const double x = V.m[j], y = V.m[3 + j], z = V.m[6 + j];
-      C.xx += w[j] * x * x;
-      C.xy += w[j] * x * y;
-      C.xz += w[j] * x * z;
-      C.yy += w[j] * y * y;
-      C.yz += w[j] * y * z;
-      C.zz += w[j] * z * z;
-    }
+    C = from_eigen(V, w);
   }
   Sym3d inv;
   if (!inverse(C, inv)) return false;

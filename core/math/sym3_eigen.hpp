@@ -57,4 +57,21 @@ CANYON_HD void eigen_sym3(const Sym3d& S, double w[3], Mat3<double>& V) {
   }
 }
 
+// V diag(e) V^T: a symmetric matrix from eigenvectors (the columns of V, as eigen_sym3 returns them) and
+// eigenvalues.
+CANYON_HD Sym3d from_eigen(const Mat3<double>& V, const double e[3]) {
+  Sym3d out{0, 0, 0, 0, 0, 0};
+#pragma unroll
+  for (int j = 0; j < 3; ++j) {
+    const double x = V.m[j], y = V.m[3 + j], z = V.m[6 + j];
+    out.xx += e[j] * x * x;
+    out.xy += e[j] * x * y;
+    out.xz += e[j] * x * z;
+    out.yy += e[j] * y * y;
+    out.yz += e[j] * y * z;
+    out.zz += e[j] * z * z;
+  }
+  return out;
+}
+
 }  // namespace canyon

@@ -7,20 +7,6 @@
 #include "core/registration/more_thuente.hpp"
 
 namespace canyon {
-namespace {
-
-bool finite(const LinearSystem6& s) {
-  for (double h : s.H) {
-    if (!std::isfinite(h)) return false;
-  }
-  for (double b : s.b) {
-    if (!std::isfinite(b)) return false;
-  }
-  return std::isfinite(s.error);
-}
-
-}  // namespace
-
 RegistrationResult align_ndt(Backend& backend, const BackendTarget& target, const BackendCloud& source,
                              const Eigen::Isometry3d& initial_guess, CorrespondenceParams correspondence,
                              const NdtSolverParams& params) {
@@ -39,7 +25,7 @@ RegistrationResult align_ndt(Backend& backend, const BackendTarget& target, cons
       result.stop = "no target voxel scores the scan";
       break;
     }
-    if (!finite(system)) {
+    if (!is_finite(system)) {
       result.stop = "non-finite score";
       break;
     }

@@ -1,6 +1,7 @@
 #include "core/registration/result.hpp"
 
 #include <Eigen/Eigenvalues>
+#include <cmath>
 
 namespace canyon {
 
@@ -13,6 +14,16 @@ Matrix6d to_matrix(const LinearSystem6& s) {
 }
 
 Vector6d to_vector(const LinearSystem6& s) { return Eigen::Map<const Vector6d>(s.b); }
+
+bool is_finite(const LinearSystem6& s) {
+  for (double h : s.H) {
+    if (!std::isfinite(h)) return false;
+  }
+  for (double b : s.b) {
+    if (!std::isfinite(b)) return false;
+  }
+  return std::isfinite(s.error);
+}
 
 void set_system(RegistrationResult& result, const LinearSystem6& system) {
   result.H = to_matrix(system);

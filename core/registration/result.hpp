@@ -26,6 +26,8 @@ struct RegistrationResult {
 
 Matrix6d to_matrix(const LinearSystem6& system);
 Vector6d to_vector(const LinearSystem6& system);
+// Every entry of H, b and the error is finite.
+bool is_finite(const LinearSystem6& system);
 // Fills H, b, error, inliers and the degeneracy signals of `result` from `system`.
 void set_system(RegistrationResult& result, const LinearSystem6& system);
 

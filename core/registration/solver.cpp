@@ -8,16 +8,6 @@
 namespace canyon {
 namespace {
 
-bool finite(const LinearSystem6& s) {
-  for (double h : s.H) {
-    if (!std::isfinite(h)) return false;
-  }
-  for (double b : s.b) {
-    if (!std::isfinite(b)) return false;
-  }
-  return std::isfinite(s.error);
-}
-
 bool small_update(const Vector6d& dx, const SolverParams& p) {
   return dx.head<3>().norm() < p.rotation_epsilon && dx.tail<3>().norm() < p.translation_epsilon;
 }
@@ -42,7 +32,7 @@ RegistrationResult align_gauss_newton(Backend& backend, const BackendTarget& tar
 
   result.stop = "iteration cap";
   for (int iteration = 0; iteration < solver.max_iterations; ++iteration) {
-    if (!finite(system)) throw InputError("registration produced a non-finite system (NaN in the input?)");
+    if (!is_finite(system)) throw InputError("registration produced a non-finite system (NaN in the input?)");
     if (system.inliers < 6) {  // fewer correspondences than unknowns: keep the last pose
       result.stop = "fewer than 6 correspondences";
       break;
