@@ -186,8 +186,10 @@ TEST(CudaParity, VoxelMapsMatchTheCpu) {
 }
 
 // Sum over source points of |b_i|, each point's b from the same core functions the backends call.
+// `pairs` counts the correspondences found without the backends' pruning of out-of-reach voxels.
 Vector6d sum_abs_b(const TargetKind kind, const BackendTarget& cpu_target, const PointCloud& source,
-                   const Rigidf& T, const CorrespondenceParams& params) {
+                   const Rigidf& T, const CorrespondenceParams& params, uint32_t& pairs) {
+  pairs = 0;
   Vector6d sum = Vector6d::Zero();
   const float max_sq = params.max_distance * params.max_distance;
   for (std::size_t i = 0; i < source.size(); ++i) {
@@ -222,6 +224,7 @@ Vector6d sum_abs_b(const TargetKind kind, const BackendTarget& cpu_target, const
       }
     }
     for (int a = 0; a < 6; ++a) sum[a] += std::fabs(one.b[a]);
+    pairs += one.inliers;
   }
   return sum;
 }
@@ -282,7 +285,9 @@ TEST(CudaParity, LinearSystemsMatchTheCpuAwayFromTheOptimum) {
         nh += a.H[i] * a.H[i];
       }
       const double h_rel = std::sqrt(dh / nh);
-      const Vector6d abs_b = sum_abs_b(lc.target, *target_cpu, source, T, cp);
+      uint32_t reference_pairs = 0;
+      const Vector6d abs_b = sum_abs_b(lc.target, *target_cpu, source, T, cp, reference_pairs);
+      EXPECT_EQ(a.inliers, reference_pairs) << scans[t].name << " " << lc.name;
       double b_rel = 0.0;
       for (int i = 0; i < 6; ++i) b_rel = std::max(b_rel, std::fabs(a.b[i] - b.b[i]) / abs_b[i]);
       const double e_rel = std::fabs(a.error - b.error) / std::fabs(a.error);
