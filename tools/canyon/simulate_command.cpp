@@ -18,6 +18,8 @@ struct SimulateOptions {
   std::string sensor = "hdl32e";
   std::string trajectory, calibration, output;
   bool no_distortion = false;
+  std::size_t stride = 1;
+  bool handheld = false;
 };
 
 int run(const SimulateOptions& o) {
@@ -29,6 +31,8 @@ int run(const SimulateOptions& o) {
   if (!o.trajectory.empty()) options.trajectory = o.trajectory;
   if (!o.calibration.empty()) options.calibration = o.calibration;
   options.distortion = !o.no_distortion;
+  options.stride = o.stride;
+  options.handheld = o.handheld;
   options.output = o.output;
   std::unique_ptr<Progress> progress;
   sim::run_simulation(options, [&](const sim::SimulationProgress& p) {
@@ -59,6 +63,10 @@ Command add_simulate_command(CLI::App& app) {
   sub->add_option("--calib", o->calibration, "KITTI calib with Tr: the trajectory is in camera-0 frame")
       ->check(CLI::ExistingFile);
   sub->add_flag("--no-distortion", o->no_distortion, "freeze the sensor and the traffic at each sweep's start");
+  sub->add_option("--stride", o->stride, "keep every N-th sweep (5: 10 Hz sweeps become 2 Hz keyframes)")
+      ->check(CLI::Range(std::size_t(1), std::size_t(1000)))
+      ->capture_default_str();
+  sub->add_flag("--handheld", o->handheld, "shake the sensor as a hand would (20-90 deg/s about every axis)");
   sub->add_option("-o,--output", o->output, "sequence directory to write")->required();
   return [o] { return run(*o); };
 }

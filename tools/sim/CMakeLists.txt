@@ -5,6 +5,7 @@ find_package(embree 3 REQUIRED)
 add_library(canyon_sim STATIC
   city_layout.cpp
   ego_trajectory.cpp
+  handheld_motion.cpp
   factors.cpp
   height_field.cpp
   mesh_builder.cpp

@@ -6,6 +6,7 @@
 #include "core/types/error.hpp"
 #include "tools/sim/counter_rng.hpp"
 #include "tools/sim/factors.hpp"
+#include "tools/sim/handheld_motion.hpp"
 #include "tools/sim/path_neighbourhood.hpp"
 #include "tools/sim/scene_builder.hpp"
 #include "tools/sim/traffic_setup.hpp"
@@ -30,18 +31,21 @@ Simulation::Simulation(const SimulationOptions& options)
   const double period = sensor_.sweep_period_s();
   const uint64_t key = hash_key({options.seed, 0xc17e});
   frames_ = options.frames;
+  stride_ = options.stride;
+  if (stride_ == 0) throw InputError("the stride must be at least 1 (1 keeps every sweep)");
   std::optional<Trajectory> given;
   if (options.trajectory) {
     given = read_ego_trajectory(*options.trajectory, options.calibration, period);
     if (given->size() < 2) throw InputError(options.trajectory->string() + ": fewer than 2 poses");
     t0_ = given->stamps.front();
     // Every sweep must end within the trajectory.
-    const std::size_t available = std::size_t(std::floor((given->stamps.back() - t0_) / period + 1e-9));
-    if (available == 0) throw InputError(options.trajectory->string() + ": shorter than one sweep");
-    frames_ = std::min(frames_, available);
+    const std::size_t sweeps = std::size_t(std::floor((given->stamps.back() - t0_) / period + 1e-9));
+    if (sweeps == 0) throw InputError(options.trajectory->string() + ": shorter than one sweep");
+    frames_ = std::min(frames_, (sweeps - 1) / stride_ + 1);
   }
   if (frames_ == 0) throw InputError("nothing to simulate: the number of frames must be at least 1");
-  const double duration = double(frames_ + 1) * period;  // to the pose after the last sweep
+  // To the pose one frame after the last (the motion difference looks that far ahead).
+  const double duration = double((frames_ - 1) * stride_ + stride_ + 1) * period;
 
   std::vector<Eigen::Vector2d> drive_points;
   std::vector<Eigen::Vector3d> given_positions;
@@ -89,6 +93,7 @@ Simulation::Simulation(const SimulationOptions& options)
   traffic_ =
       std::make_unique<Traffic>(std::move(agents), grid_, scene_.ground, t0_ - kTrafficWarmUp, t0_ + duration + 1.0);
   if (!given) ego_ = std::make_unique<AgentEgo>(*traffic_, 0);
+  if (options.handheld) ego_ = std::make_unique<HandheldEgo>(std::move(ego_), hash_key({options.seed, 0x4a4d}));
 
   caster_ = std::make_unique<RayCaster>(scene_);
   sweep_ = std::make_unique<SweepSimulator>(sensor_, *caster_, *ego_, traffic_.get(), hash_key({options.seed, 0x5ee9}),
@@ -101,7 +106,8 @@ Frame Simulation::simulate_frame(std::size_t frame, const std::function<void()>&
   f.cloud = sweep_->simulate(frame, t, alongside);
   f.record.stamp = t;
   f.record.pose = ego_->pose(t);
-  f.record.motion_difference = motion_difference(f.record.pose, ego_->pose(t + sensor_.sweep_period_s()));
+  f.record.motion_difference =
+      motion_difference(f.record.pose, ego_->pose(t + double(stride_) * sensor_.sweep_period_s()));
   f.record.moving_share = moving_share(f.cloud);
   f.record.mask_elevation_deg = mask_elevation_deg(scene_.buildings, f.record.pose.translation());
   return f;

@@ -30,6 +30,8 @@ struct SimulationOptions {
   std::optional<std::filesystem::path> trajectory;   // drive along this KITTI/TUM file instead
   std::optional<std::filesystem::path> calibration;  // KITTI calib Tr for a camera-frame trajectory
   bool distortion = true;
+  std::size_t stride = 1;  // keep every stride-th sweep (10 Hz / 5 = 2 Hz keyframes); the sensor turns on
+  bool handheld = false;   // shake the sensor as a hand would (handheld_motion.hpp)
   std::filesystem::path output;
 };
 
@@ -43,7 +45,7 @@ class Simulation {
   explicit Simulation(const SimulationOptions& options);
 
   std::size_t frames() const { return frames_; }
-  double stamp(std::size_t frame) const { return t0_ + double(frame) * sensor_.sweep_period_s(); }
+  double stamp(std::size_t frame) const { return t0_ + double(frame * stride_) * sensor_.sweep_period_s(); }
   // `alongside` runs on one of the casting threads (see SweepSimulator::simulate).
   Frame simulate_frame(std::size_t frame, const std::function<void()>& alongside = {});
 
@@ -57,6 +59,7 @@ class Simulation {
   PresetParameters preset_;
   SensorModel sensor_;
   std::size_t frames_ = 0;
+  std::size_t stride_ = 1;
   double t0_ = 0.0;
   StreetGrid grid_;
   StaticScene scene_;
