@@ -115,6 +115,12 @@ IndexPairs select_pose_pairs(const Trajectory& trajectory, const PairOptions& op
   switch (options.unit) {
     case DeltaUnit::kFrames:
       if (delta != std::floor(delta)) throw InputError(describe(options) + ": a delta in frames must be whole");
+      // Checked before the cast: a double beyond size_t's range (1e20) converts to anything, 0 included,
+      // and a step of 0 never ends the walk.
+      if (delta > double(trajectory.size())) {
+        throw InputError(describe(options) + " is longer than the trajectory (" + std::to_string(trajectory.size()) +
+                         " poses); use a smaller delta");
+      }
       pairs = pairs_by_frames(trajectory.size(), std::size_t(delta), options.all_pairs);
       break;
     case DeltaUnit::kMeters:

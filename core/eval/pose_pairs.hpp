@@ -28,8 +28,8 @@ struct PairOptions {
   double rel_delta_tol = 0.1;  // evo's default; only all_pairs with a metric or angular delta uses it
 };
 
-// Throws InputError for a delta that is not positive (or not whole in frames, or beyond 180 degrees)
-// and when no pair qualifies.
+// Throws InputError for a delta that is not positive and finite (or, in frames, not whole or more than the
+// trajectory's poses; in angles, beyond 180 degrees) and when no pair qualifies.
 IndexPairs select_pose_pairs(const Trajectory& trajectory, const PairOptions& options);
 
 // "frames", "meters", "degrees", "radians"; evo's unit symbols "frames", "m", "deg", "rad" for reports.

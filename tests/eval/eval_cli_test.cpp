@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cstdio>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <sys/wait.h>
@@ -26,7 +27,8 @@ struct CommandRun {
 
 // Runs the canyon binary with `args`, capturing stdout (and stderr, when asked).
 CommandRun run_canyon(const std::string& args, bool with_stderr = false) {
-  const std::string command = (test::bin_dir() / "canyon").string() + " " + args + (with_stderr ? " 2>&1" : " 2>/dev/null");
+  const std::string command = "timeout 30 " + (test::bin_dir() / "canyon").string() + " " + args +
+                              (with_stderr ? " 2>&1" : " 2>/dev/null");
   CommandRun r;
   FILE* pipe = popen(command.c_str(), "r");
   if (pipe == nullptr) return r;
@@ -64,6 +66,26 @@ TEST(EvalCli, FailuresNameTheFileAndExitNonZero) {
   const CommandRun wrong_format = run_canyon("eval ape --ref " + tum + " --est " + tum, true);
   EXPECT_NE(wrong_format.exit_code, 0);
   EXPECT_NE(wrong_format.output.find(tum), std::string::npos) << wrong_format.output;
+}
+
+// A frame delta beyond size_t's range once became a step of 0 and the pair walk never ended; `timeout`
+// turns a hang into a failure.
+TEST(EvalCli, UnusableFrameDeltasAreErrorsNamingTheDelta) {
+  CANYON_REQUIRE_BINARY();
+  const auto dir = test::temp_dir("eval_cli_delta");
+  const std::string line = "1 0 0 0 0 1 0 0 0 0 1 0\n";
+  std::ofstream(dir / "poses.txt") << line << line << line;
+  const std::string files = " --ref " + (dir / "poses.txt").string() + " --est " + (dir / "poses.txt").string();
+  for (const std::string& delta : {"1e20", "18446744073709551616", "4", "0", "-1", "nan", "inf"}) {
+    const CommandRun r = run_canyon("eval rpe" + files + " --delta " + delta, true);
+    EXPECT_EQ(r.exit_code, 1) << delta << ": " << r.output;
+    EXPECT_NE(r.output.find("delta"), std::string::npos) << delta << ": " << r.output;
+  }
+  const CommandRun huge = run_canyon("eval rpe" + files + " --delta 1e20", true);
+  EXPECT_NE(huge.output.find("delta 1e+20 frames"), std::string::npos) << huge.output;
+  EXPECT_NE(huge.output.find("3 poses"), std::string::npos) << huge.output;
+  const CommandRun nan = run_canyon("eval rpe" + files + " --delta nan", true);
+  EXPECT_NE(nan.output.find("--delta nan"), std::string::npos) << nan.output;
 }
 
 }  // namespace

@@ -82,5 +82,25 @@ TEST(PosePairs, UnusableDeltasAreErrors) {
   EXPECT_THROW(select_pose_pairs(kLine, by(5, DeltaUnit::kDegrees)), InputError);  // never turns
 }
 
+// Frame deltas beyond size_t's range once converted to a step of 0, and the pair walk never ended.
+TEST(PosePairs, FrameDeltasBeyondTheTrajectoryAreErrors) {
+  for (const double delta : {1e20, 18446744073709551616.0, 11.0, double(NAN), double(INFINITY), -3.0}) {
+    for (const bool all_pairs : {false, true}) {
+      try {
+        select_pose_pairs(kLine, by(delta, DeltaUnit::kFrames, all_pairs));
+        ADD_FAILURE() << "delta " << delta << " was accepted";
+      } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("delta"), std::string::npos) << e.what();
+      }
+    }
+  }
+  try {
+    select_pose_pairs(kLine, by(1e20, DeltaUnit::kFrames));
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("delta 1e+20 frames"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("10 poses"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace canyon::eval

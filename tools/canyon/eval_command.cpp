@@ -1,5 +1,6 @@
 // canyon eval rpe|ape|kitti: evo's relative and absolute pose errors and the KITTI devkit's drift metric
 // on a reference and an estimate trajectory, as a table or (--json) one JSON object.
+#include <cmath>
 #include <iomanip>
 #include <iostream>
 #include <map>
@@ -117,6 +118,10 @@ void check_flags(const CLI::App& sub, const EvalArgs& a) {
   };
   if (a.metric != "rpe") {
     for (const char* flag : {"--delta", "--delta-unit", "--all-pairs", "--pairs-from-reference"}) refuse(flag, "rpe");
+  } else if (!(a.rpe.pairs.delta > 0.0) || !std::isfinite(a.rpe.pairs.delta)) {
+    std::ostringstream value;
+    value << a.rpe.pairs.delta;
+    throw InputError("--delta " + value.str() + ": must be a positive, finite number");
   }
   if (a.metric == "kitti") refuse("--relation", "rpe and ape");
   if (a.format != TrajectoryFormat::kTum) {
