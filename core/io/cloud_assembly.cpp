@@ -63,7 +63,7 @@ PointCloud assemble_cloud(const std::vector<FieldSpec>& fields, const std::vecto
       case FieldRole::kLabel: cloud.label = decode_integer_column<uint8_t>(c, n, type, swap); break;
       case FieldRole::kMoving: cloud.moving = decode_integer_column<uint8_t>(c, n, type, swap); break;
       case FieldRole::kTime: {
-        PointTimes times = decode_point_times(c.base, c.stride, n, type, swap);
+        PointTimes times = decode_point_times(c.base, c.stride, n, type, swap, file);
         cloud.time = std::move(times.seconds);
         report.has_absolute_time = times.absolute;
         report.absolute_time_origin = times.origin;

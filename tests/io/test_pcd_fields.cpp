@@ -4,6 +4,7 @@
 #include <lzf.h>
 
 #include <cmath>
+#include <limits>
 
 #include "core/io/scan_io.hpp"
 #include "tests/io/io_fixtures.hpp"
@@ -155,6 +156,39 @@ TEST(PcdFields, IntegerTimesAreNanoseconds) {
   EXPECT_TRUE(report.has_absolute_time);
   EXPECT_NEAR(report.absolute_time_origin, 1673400472.138016708, 1e-6);
   expect_times(d, {0.0, 1e-6, 0.1});
+}
+
+// Integer times of any width, end to end: spans are exact (no int64 overflow, which was undefined for times
+// 2^63 ns apart), and a span no scan can have is an error naming the file.
+TEST(PcdFields, IntegerTimeSpansCannotOverflow) {
+  const auto write_times = [](const std::string& name, const std::string& type, const auto& times) {
+    const std::size_t n = times.size();
+    const auto path = test::temp_dir("io_pcd_spans") / name;
+    test::write_file(path, header({"x y z timestamp", "4 4 4 8", "F F F " + type, "1 1 1 1", n, 1, n, "binary"}) +
+                               xyz_plus(n, times));
+    return path;
+  };
+  const std::vector<int64_t> signed_extremes = {std::numeric_limits<int64_t>::min(), 0,
+                                                std::numeric_limits<int64_t>::max()};
+  const std::vector<uint64_t> unsigned_extremes = {0, std::numeric_limits<uint64_t>::max()};
+  const std::vector<double> seconds = {0.0, 1673400472.1};  // one point with no stamp in an absolute scan
+  for (const auto& path : {write_times("i8.pcd", "I", signed_extremes), write_times("u8.pcd", "U", unsigned_extremes),
+                           write_times("f8.pcd", "F", seconds)}) {
+    EXPECT_INPUT_ERROR([&] { read_scan(path); }, path.string(), "per-point times span");
+  }
+
+  // Near the top of the unsigned range the order and the nanoseconds survive.
+  const uint64_t top = std::numeric_limits<uint64_t>::max();
+  ScanReadReport report;
+  const auto c = read_scan(write_times("u8_top.pcd", "U", std::vector<uint64_t>{top - 1000, top}), &report);
+  EXPECT_TRUE(report.has_absolute_time);
+  EXPECT_NEAR(report.absolute_time_origin, 18446744073.709550615, 1e-5);  // a double's resolution there
+  expect_times(c, {0.0, 1e-6});
+  const std::vector<int64_t> before_1907 = {-2'000'000'000'000'000'000, -1'999'999'999'900'000'000};
+  const auto d = read_scan(write_times("i8_low.pcd", "I", before_1907), &report);
+  EXPECT_TRUE(report.has_absolute_time);
+  EXPECT_NEAR(report.absolute_time_origin, -2e9, 1e-6);
+  expect_times(d, {0.0, 0.1});
 }
 
 TEST(PcdFields, RelativeTimeNamesWinOverAbsoluteOnes) {

@@ -4,6 +4,7 @@
 // when they are absolute, which a float cannot hold to microseconds.
 #include <cstddef>
 #include <cstdint>
+#include <filesystem>
 #include <vector>
 
 #include "core/io/detail/scalar_field.hpp"
@@ -16,7 +17,9 @@ struct PointTimes {
   double origin = 0.0;  // seconds; the earliest time in the file when absolute
 };
 
-// Reads the time field's column (see visit_column) and converts it.
-PointTimes decode_point_times(const uint8_t* base, std::size_t stride, std::size_t n, ScalarType type, bool swap);
+// Reads the time field's column (see visit_column) and converts it. Throws InputError naming `file` when the
+// times span more than any scan can last (1e6 s): such a field is corrupt.
+PointTimes decode_point_times(const uint8_t* base, std::size_t stride, std::size_t n, ScalarType type, bool swap,
+                              const std::filesystem::path& file);
 
 }  // namespace canyon::io_detail
