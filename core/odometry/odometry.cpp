@@ -4,7 +4,6 @@
 #include <cmath>
 
 #include "core/odometry/deskew.hpp"
-#include "core/types/error.hpp"
 
 namespace canyon {
 
@@ -48,15 +47,22 @@ FrameResult Odometry::add_frame(const PointCloud& scan, double stamp) {
   r.points = frame.points;
   r.times = frame.times;
   r.times.preprocess += deskew_ms;
+  // The motion is committed only once the frame is through, so a scan that throws leaves the odometry as it was.
   Eigen::Isometry3d T_world_frame = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d velocity = velocity_;
+  double motion_period = last_period_;
   if (!first) {
     r.registration = frame.registration;
     T_world_frame = T_world_target_ * r.registration.T_target_source;
     if (!T_world_frame.matrix().allFinite()) {
-      throw InputError("registration of frame " + std::to_string(r.index) + " produced a non-finite pose");
+      // One diverged registration must not end a run: the frame keeps the constant-velocity guess.
+      T_world_frame = prediction;
+      r.registration.T_target_source = T_world_target_.inverse() * prediction;
+      r.registration.converged = false;
+      r.registration.stop = "non-finite pose, kept the prediction";
     }
-    velocity_ = trajectory_.poses.back().inverse() * T_world_frame;
-    if (period > 0.0) last_period_ = period;
+    velocity = trajectory_.poses.back().inverse() * T_world_frame;
+    if (period > 0.0) motion_period = period;
   }
   r.T_world_frame = T_world_frame;
 
@@ -67,8 +73,10 @@ FrameResult Odometry::add_frame(const PointCloud& scan, double stamp) {
     // The scan was undistorted with the previous frame's motion; before it becomes a target, undistort it
     // again with its own, just estimated. Otherwise each target carries the last estimate's error and the
     // next registration inherits it, which diverges on a turning drive.
-    cloud = step_.run(deskew(scan, velocity_, last_period_), nullptr, Eigen::Isometry3d::Identity()).cloud;
+    cloud = step_.run(deskew(scan, velocity, motion_period), nullptr, Eigen::Isometry3d::Identity()).cloud;
   }
+  velocity_ = velocity;
+  last_period_ = motion_period;
   if (params_.scan_to_model) {
     r.times.map = stage.lap();
     if (is_new_keyframe(T_world_frame)) {

@@ -31,7 +31,9 @@ class Odometry {
   Odometry(Backend& backend, const OdometryParams& params);
 
   // Throws InputError when the scan is too small for the method (fewer points than covariance
-  // estimation needs, or too few correspondences to constrain the pose).
+  // estimation needs, or too few correspondences to constrain the pose); the odometry is then unchanged,
+  // so the caller may skip the scan and go on. A registration that ends at a non-finite pose keeps the
+  // constant-velocity prediction and is marked unconverged.
   FrameResult add_frame(const PointCloud& scan, double stamp);
 
   const Trajectory& trajectory() const { return trajectory_; }

@@ -1,3 +1,4 @@
 canyon_test(test_kitti_consistency test_kitti_consistency.cpp)
 canyon_test(test_determinism test_determinism.cpp)
 canyon_test(test_drift test_drift.cpp)
+canyon_test(test_odometry_failures test_odometry_failures.cpp)
