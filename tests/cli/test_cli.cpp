@@ -1,6 +1,7 @@
 // The canyon program end to end: odometry on a generated sequence with ground truth, register, and clear
 // errors (non-zero exit, the file named) for bad input.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 
 #include <array>
 #include <cstdio>
@@ -28,8 +29,9 @@ std::string readme_methods_table() {
 }
 
 struct Result {
-  int status;
+  int status;          // as pclose returns it
   std::string output;  // stdout and stderr
+  int exit_code() const { return WIFEXITED(status) ? WEXITSTATUS(status) : -1; }
 };
 
 Result run(const std::string& args) {
@@ -41,6 +43,8 @@ Result run(const std::string& args) {
   r.status = p ? pclose(p) : -1;
   return r;
 }
+
+bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
 std::filesystem::path make_sequence(int frames) {
   const auto dir = test::temp_dir("cli_seq");
@@ -125,13 +129,16 @@ TEST_F(Cli, BadInputNamesTheFileAndFails) {
   r = run("odometry " + seq.string() + " --backend cpu -o " + (dir / "o2").string());
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.output.find("000001.pcd"), std::string::npos) << r.output;
-  // A scan with too few points for the method.
+  // A scan with too few points for the method, named by its file.
   PointCloud tiny;
   for (int i = 0; i < 5; ++i) tiny.points.push_back({float(i), 1.0f, 0.0f});
   write_scan(dir / "tiny.pcd", tiny);
   r = run("register " + (dir / "tiny.pcd").string() + " " + (dir / "tiny.pcd").string() + " --backend cpu");
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.output.find("needs at least"), std::string::npos) << r.output;
+  r = run("register " + (seq / "scans/000000.pcd").string() + " " + (dir / "tiny.pcd").string() + " --backend cpu");
+  EXPECT_NE(r.status, 0);
+  EXPECT_TRUE(contains(r.output, "source scan " + (dir / "tiny.pcd").string() + ": scan has 5 points")) << r.output;
   // An unknown method and an invalid parameter.
   r = run("register " + (dir / "tiny.pcd").string() + " " + (dir / "tiny.pcd").string() + " --method foo");
   EXPECT_NE(r.status, 0);
@@ -139,6 +146,29 @@ TEST_F(Cli, BadInputNamesTheFileAndFails) {
   r = run("register " + (dir / "tiny.pcd").string() + " " + (dir / "tiny.pcd").string() + " --neighbor-voxels 5");
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.output.find("neighbor_voxels"), std::string::npos) << r.output;
+}
+
+TEST_F(Cli, CountsMustBeWholeAndNonNegative) {
+  const auto seq = make_sequence(2);
+  const std::string scans = (seq / "scans/000000.pcd").string() + " " + (seq / "scans/000001.pcd").string();
+  const std::string out = " -o " + test::temp_dir("cli_counts").string();
+  for (const std::string& args :
+       {"odometry " + seq.string() + out + " --threads -1", "odometry " + seq.string() + out + " --max-frames -1",
+        "register " + scans + " --threads -1", "register " + scans + " --threads 1.5",
+        "bench --sequences " + seq.string() + out + " --threads -1",
+        "bench --sequences " + seq.string() + out + " --max-frames -1"}) {
+    const Result r = run(args);
+    EXPECT_NE(r.status, 0) << args;
+    EXPECT_TRUE(contains(r.output, "must be a whole number, 0 or more")) << args << "\n" << r.output;
+  }
+}
+
+TEST_F(Cli, ThreadsAreCappedWithANotice) {
+  const auto seq = make_sequence(2);
+  const Result r = run("register " + (seq / "scans/000000.pcd").string() + " " + (seq / "scans/000001.pcd").string() +
+                       " --backend cpu --threads 100000");
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, "--threads 100000 capped at")) << r.output;
 }
 
 TEST_F(Cli, NanPointsAreDroppedWithAWarning) {

@@ -12,6 +12,7 @@
 #include "tools/bench/report.hpp"
 #include "tools/bench/run_job.hpp"
 #include "tools/canyon/commands.hpp"
+#include "tools/canyon/pipeline_options.hpp"
 #include "tools/canyon/progress.hpp"
 
 namespace canyon::cli {
@@ -129,8 +130,9 @@ Command add_bench_command(CLI::App& app) {
   CLI::App* sub = app.add_subcommand("bench", "run every method on every sequence and backend; tables and figures");
   add_matrix_options(*sub, *o);
   add_report_options(*sub, *o);
-  sub->add_option("--threads", o->threads, "CPU threads per run (default: OMP_NUM_THREADS or all cores)");
-  sub->add_option("--max-frames", o->max_frames, "stop each run after this many frames (0: all)");
+  add_threads_option(*sub, o->threads, "CPU threads per run (default: OMP_NUM_THREADS or all cores)");
+  sub->add_option("--max-frames", o->max_frames, "stop each run after this many frames (0: all)")
+      ->check(count_validator());
   sub->add_option("--config", o->config, "JSON parameter file for every run (e.g. a run's summary.json parameters)");
 
   CLI::App* report_cmd =

@@ -80,7 +80,8 @@ Command add_odometry_command(CLI::App& app) {
   sub->add_option("-o,--output", o->output, "output directory")->required();
   sub->add_option("--period", o->period, "seconds between scans when neither times.txt nor file names give stamps")
       ->capture_default_str();
-  sub->add_option("--max-frames", o->max_frames, "stop after this many frames (0: all)");
+  sub->add_option("--max-frames", o->max_frames, "stop after this many frames (0: all)")
+      ->check(count_validator());
   add_pipeline_options(*sub, o->pipeline);
   return [o] { return run(*o); };
 }

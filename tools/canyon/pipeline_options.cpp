@@ -1,8 +1,39 @@
 #include "tools/canyon/pipeline_options.hpp"
 
+#include <algorithm>
+#include <cstdio>
+#include <thread>
+
 #include "core/registration/methods.hpp"
 
 namespace canyon::cli {
+namespace {
+
+// More OpenMP threads than a few per hardware thread only add switching and a stack each (10000 of them
+// reserve gigabytes); 4x still lets one oversubscribe on purpose, and the results are the same for any count.
+int max_threads() { return 4 * int(std::max(1u, std::thread::hardware_concurrency())); }
+
+}  // namespace
+
+const CLI::Validator& count_validator() {
+  static const CLI::Validator count(
+      [](std::string& value) {
+        long long n = 0;
+        if (CLI::detail::lexical_cast(value, n) && n >= 0) return std::string();
+        return "must be a whole number, 0 or more, not " + value;
+      },
+      "COUNT");
+  return count;
+}
+
+CLI::Option* add_threads_option(CLI::App& app, int& threads, const std::string& help) {
+  return app.add_option("--threads", threads, help)->check(count_validator())->transform([](std::string value) {
+    int n = 0;
+    if (!CLI::detail::lexical_cast(value, n) || n <= max_threads()) return value;
+    std::fprintf(stderr, "canyon: --threads %d capped at %d, 4x this machine's hardware threads\n", n, max_threads());
+    return std::to_string(max_threads());
+  });
+}
 
 void add_pipeline_options(CLI::App& app, PipelineOptions& o) {
   app.add_option("--method", o.method, "registration method (default gicp): " + method_list() +
@@ -10,7 +41,7 @@ void add_pipeline_options(CLI::App& app, PipelineOptions& o) {
   std::string backends;
   for (const auto& b : backend_names()) backends += (backends.empty() ? "" : ", ") + b.name;
   app.add_option("--backend", o.backend, backends)->capture_default_str();
-  app.add_option("--threads", o.threads, "CPU threads (default: OMP_NUM_THREADS or all cores)");
+  add_threads_option(app, o.threads, "CPU threads (default: OMP_NUM_THREADS or all cores)");
   app.add_option("--config", o.config, "JSON parameter file (e.g. a previous summary.json)");
   app.add_option("--downsample", o.leaf, "voxel-grid leaf in metres (default 0.25; 0 keeps every point)");
   app.add_option("--voxel-resolution", o.voxel_resolution, "VGICP and NDT voxel size in metres (default 1.0)");

@@ -22,6 +22,10 @@ struct PipelineOptions {
 };
 
 void add_pipeline_options(CLI::App& app, PipelineOptions& options);
+// For counts (--threads, --max-frames): a whole number, 0 or more.
+const CLI::Validator& count_validator();
+// --threads: a count (0: OpenMP's default), capped at 4x the hardware threads with a notice on stderr.
+CLI::Option* add_threads_option(CLI::App& app, int& threads, const std::string& help);
 // Defaults, then --config, then the flags given.
 OdometryParams resolve_params(const PipelineOptions& options);
 std::unique_ptr<Backend> make_backend(const PipelineOptions& options);

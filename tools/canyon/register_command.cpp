@@ -21,14 +21,14 @@ struct RegisterOptions {
   PipelineOptions pipeline;
 };
 
-
 int run(const RegisterOptions& o) {
   const OdometryParams params = resolve_params(o.pipeline);
   auto backend = make_backend(o.pipeline);
   const PointCloud target = read_scan_warn(o.target);
   const PointCloud source = read_scan_warn(o.source);
   const Eigen::Isometry3d init = o.init.empty() ? Eigen::Isometry3d::Identity() : read_transform(o.init, "--init");
-  const RegistrationResult r = register_scans(*backend, target, source, init, params);
+  const RegistrationResult r =
+      register_scans(*backend, target, source, init, params, "target scan " + o.target, "source scan " + o.source);
   const Eigen::Matrix4d& M = r.T_target_source.matrix();
   if (o.json) {
     nlohmann::json j;
