@@ -102,26 +102,31 @@ void write_trajectory(const std::filesystem::path& path, const Trajectory& traje
   }
   std::string out;
   for (std::size_t i = 0; i < trajectory.size(); ++i) {
-    const Eigen::Isometry3d& pose = trajectory.poses[i];
-    if (format == TrajectoryFormat::kKitti) {
-      for (int r = 0; r < 3; ++r) {
-        for (int c = 0; c < 4; ++c) {
-          if (r + c > 0) out += ' ';
-          append_number(out, pose.matrix()(r, c));
-        }
-      }
-    } else {
-      const Eigen::Quaterniond q(pose.linear());
-      append_fixed(out, trajectory.stamps[i]);
-      for (double v :
-           {pose.translation().x(), pose.translation().y(), pose.translation().z(), q.x(), q.y(), q.z(), q.w()}) {
-        out += ' ';
-        append_number(out, v);
-      }
-    }
-    out += '\n';
+    out += trajectory_line(trajectory.poses[i], format == TrajectoryFormat::kTum ? trajectory.stamps[i] : 0.0, format);
   }
   write_file_bytes(path, out);
+}
+
+std::string trajectory_line(const Eigen::Isometry3d& pose, double stamp, TrajectoryFormat format) {
+  std::string out;
+  if (format == TrajectoryFormat::kKitti) {
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 4; ++c) {
+        if (r + c > 0) out += ' ';
+        append_number(out, pose.matrix()(r, c));
+      }
+    }
+  } else {
+    const Eigen::Quaterniond q(pose.linear());
+    append_fixed(out, stamp);
+    for (double v :
+         {pose.translation().x(), pose.translation().y(), pose.translation().z(), q.x(), q.y(), q.z(), q.w()}) {
+      out += ' ';
+      append_number(out, v);
+    }
+  }
+  out += '\n';
+  return out;
 }
 
 // A full KITTI calib.txt labels every matrix ("P0:", ..., "Tr:"); evo's example holds Tr's 12 numbers alone.
