@@ -3,9 +3,23 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/math/se3.hpp"
 #include "core/odometry/deskew.hpp"
 
 namespace canyon {
+namespace {
+
+// Beyond this many periods without a frame, extrapolating the last motion says nothing more.
+constexpr int kMaxExtrapolatedPeriods = 10;
+
+// Whole periods from the last frame to this one: more than 1 when scans were skipped or dropped, so that
+// the constant-velocity guess covers each. Stamps a little off the period round to 1.
+int periods_since_last_frame(double period, double last_period) {
+  if (!(period > 0.0)) return 1;
+  return int(std::lround(std::clamp(period / last_period, 1.0, double(kMaxExtrapolatedPeriods))));
+}
+
+}  // namespace
 
 Odometry::Odometry(Backend& backend, const OdometryParams& params)
     : backend_(backend), params_(params), step_(backend, params) {}
@@ -37,7 +51,12 @@ FrameResult Odometry::add_frame(const PointCloud& scan, double stamp) {
   const bool deskewing = params_.deskew && scan.has_time() && !first;
 
   // preprocess, features, optimize: the frame step, against the previous frame or the local map.
-  const Eigen::Isometry3d prediction = first ? Eigen::Isometry3d::Identity() : trajectory_.poses.back() * velocity_;
+  const int steps = first ? 1 : periods_since_last_frame(period, last_period_);
+  Eigen::Isometry3d prediction = Eigen::Isometry3d::Identity();
+  if (!first) {
+    prediction = trajectory_.poses.back();
+    for (int k = 0; k < steps; ++k) prediction = prediction * velocity_;
+  }
   Stopwatch deskew_time;
   const PointCloud undistorted = deskewing ? deskew(scan, velocity_, last_period_) : PointCloud();
   const double deskew_ms = deskew_time.lap();
@@ -62,7 +81,8 @@ FrameResult Odometry::add_frame(const PointCloud& scan, double stamp) {
       r.registration.stop = "non-finite pose, kept the prediction";
     }
     velocity = trajectory_.poses.back().inverse() * T_world_frame;
-    if (period > 0.0) motion_period = period;
+    if (steps > 1) velocity = se3_exp(se3_log(velocity) / double(steps));
+    if (period > 0.0) motion_period = period / steps;
   }
   r.T_world_frame = T_world_frame;
 

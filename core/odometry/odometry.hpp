@@ -52,8 +52,8 @@ class Odometry {
   OdometryParams params_;
   FrameStep step_;
   Trajectory trajectory_;
-  Eigen::Isometry3d velocity_ = Eigen::Isometry3d::Identity();  // T_prev_cur of the last frame
-  double last_period_ = 0.1;
+  Eigen::Isometry3d velocity_ = Eigen::Isometry3d::Identity();  // T_prev_cur of the last frame, per period
+  double last_period_ = 0.1;                                    // seconds
 
   // Scan-to-scan: the previous frame's target. Scan-to-model: the local map, in the newest keyframe's frame.
   std::unique_ptr<BackendTarget> target_;

@@ -1,5 +1,5 @@
 // Frames that go wrong do not end a run: a registration that diverges to a non-finite pose keeps the
-// constant-velocity prediction.
+// constant-velocity prediction, and frames missing between two stamps are guessed over.
 #include <gtest/gtest.h>
 
 #include "core/odometry/odometry.hpp"
@@ -74,6 +74,27 @@ TEST(OdometryFailures, ANonFinitePoseKeepsThePredictionAndTheRunGoesOn) {
   EXPECT_TRUE(after.registration.converged);
   EXPECT_NEAR(after.T_world_frame.translation().x(), 3.0, 0.05);
   EXPECT_EQ(odometry.trajectory().size(), 4u);
+}
+
+// Stamps 0.1 s apart, then a gap of 0.3 s: the guess covers the three periods, and the motion per period
+// stays the same, so the frame after the gap is guessed 1 m on again.
+TEST(OdometryFailures, TheGuessSpansPeriodsWithoutAFrame) {
+  const test::SyntheticScene scene = test::make_street_scene(3);
+  const auto scan_at = [&](double x) {
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    T.translation() = Eigen::Vector3d(x, 0.0, 1.8);
+    return test::scan_scene(scene, T);
+  };
+  cpu::CpuBackend backend(2);
+  Odometry odometry(backend, OdometryParams{});
+  odometry.add_frame(scan_at(0.0), 0.0);
+  odometry.add_frame(scan_at(1.0), 0.1);
+  const FrameResult after_gap = odometry.add_frame(scan_at(4.0), 0.4);
+  EXPECT_TRUE(after_gap.registration.converged);
+  EXPECT_NEAR(after_gap.T_world_frame.translation().x(), 4.0, 0.02);
+  EXPECT_NEAR(after_gap.registration.T_target_source.translation().x(), 3.0, 0.02);
+  const FrameResult next = odometry.add_frame(scan_at(5.0), 0.5);
+  EXPECT_NEAR(next.T_world_frame.translation().x(), 5.0, 0.02);
 }
 
 }  // namespace
