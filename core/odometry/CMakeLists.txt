@@ -5,6 +5,7 @@ target_sources(canyon_core PRIVATE
   odometry.cpp
   params.cpp
   register_scans.cpp
+  run_accuracy.cpp
   run_outputs.cpp
   run_sequence.cpp
 )

@@ -1,8 +1,7 @@
 #include "core/odometry/run_outputs.hpp"
 
-#include <cstdio>
-#include <fstream>
-#include <memory>
+#include <cerrno>
+#include <cstring>
 
 #include "core/eval/statistics.hpp"
 #include "core/io/trajectory_io.hpp"
@@ -10,6 +9,47 @@
 #include "core/version.hpp"
 
 namespace canyon {
+namespace {
+
+// The member initialisers of RunWriter open the files; the folder must exist before the first one.
+const std::filesystem::path& created(const std::filesystem::path& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw InputError("cannot create output directory " + dir.string() + ": " + ec.message());
+  std::filesystem::remove(dir / "summary.json", ec);
+  if (ec) throw InputError("cannot remove the old " + (dir / "summary.json").string() + ": " + ec.message());
+  return dir;
+}
+
+std::string frames_csv_header() {
+  std::string h = "frame,stamp,raw_points,points";
+  for (const char* s : kStageNames) h += std::string(",") + s + "_ms";
+  return h + ",iterations,inliers,error,converged,min_eig_rotation,min_eig_translation,keyframe,stop\n";
+}
+
+// CSV's quoting (RFC 4180) for a cell that holds a comma or a quote, such as some stop reasons.
+std::string csv_cell(const std::string& text) {
+  if (text.find_first_of(",\"") == std::string::npos) return text;
+  std::string quoted = "\"";
+  for (char c : text) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return quoted + "\"";
+}
+
+std::string frames_csv_row(const FrameResult& r) {
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "%zu,%.9f,%zu,%zu", r.index, r.stamp, r.raw_points, r.points);
+  std::string row = buf;
+  for (int s = 0; s < int(kStageNames.size()); ++s) {
+    std::snprintf(buf, sizeof buf, ",%.4f", stage_value(r.times, s));
+    row += buf;
+  }
+  const RegistrationResult& g = r.registration;
+  std::snprintf(buf, sizeof buf, ",%d,%zu,%.9g,%d,%.9g,%.9g,%d,", g.iterations, g.inliers, g.error, g.converged ? 1 : 0,
+                g.min_eigenvalue_rotation, g.min_eigenvalue_translation, r.keyframe ? 1 : 0);
+  return row + buf + (g.stop.empty() ? "-" : csv_cell(g.stop)) + "\n";
+}
+
+}  // namespace
 
 nlohmann::json timing_summary(const std::vector<FrameResult>& frames) {
   nlohmann::json out = nlohmann::json::object();
@@ -28,24 +68,7 @@ nlohmann::json timing_summary(const std::vector<FrameResult>& frames) {
   return out;
 }
 
-void write_frames_csv(const std::filesystem::path& path, const std::vector<FrameResult>& frames) {
-  std::unique_ptr<FILE, int (*)(FILE*)> f(std::fopen(path.string().c_str(), "w"), &std::fclose);
-  if (!f) throw InputError("cannot write " + path.string());
-  std::fprintf(f.get(), "frame,stamp,raw_points,points");
-  for (const char* s : kStageNames) std::fprintf(f.get(), ",%s_ms", s);
-  std::fprintf(f.get(), ",iterations,inliers,error,converged,min_eig_rotation,min_eig_translation,keyframe,stop\n");
-  for (const auto& r : frames) {
-    std::fprintf(f.get(), "%zu,%.9f,%zu,%zu", r.index, r.stamp, r.raw_points, r.points);
-    for (int s = 0; s < int(kStageNames.size()); ++s) std::fprintf(f.get(), ",%.4f", stage_value(r.times, s));
-    const RegistrationResult& g = r.registration;
-    std::fprintf(f.get(), ",%d,%zu,%.9g,%d,%.9g,%.9g,%d,%s\n", g.iterations, g.inliers, g.error, g.converged ? 1 : 0,
-                 g.min_eigenvalue_rotation, g.min_eigenvalue_translation, r.keyframe ? 1 : 0,
-                 g.stop.empty() ? "-" : g.stop.c_str());
-  }
-}
-
-nlohmann::json make_summary(const RunDescription& d, const SequenceRun& run,
-                            const std::optional<AccuracyReport>& accuracy) {
+nlohmann::json make_summary(const RunDescription& d, const SequenceRun& run, const RunAccuracy& accuracy) {
   nlohmann::json j;
   j["canyon"] = {{"version", version()}, {"git_revision", git_revision()}};
   j["sequence"] = d.sequence;
@@ -53,26 +76,68 @@ nlohmann::json make_summary(const RunDescription& d, const SequenceRun& run,
   j["threads"] = d.threads;
   j["parameters"] = to_json(d.params);
   j["frames"] = run.frames.size();
+  j["skipped_frames"] = nlohmann::json::array();
+  for (const SkippedFrame& s : run.skipped) {
+    j["skipped_frames"].push_back({{"index", s.index}, {"file", s.file.string()}, {"reason", s.reason}});
+  }
   j["dropped_points"] = run.dropped_points;
   j["wall_seconds"] = run.wall_seconds;
   j["frames_per_second"] = run.wall_seconds > 0 ? run.frames.size() / run.wall_seconds : 0.0;
   j["time_ms"] = timing_summary(run.frames);
-  std::size_t unconverged = 0;
-  for (const auto& f : run.frames) unconverged += (f.index > 0 && !f.registration.converged) ? 1 : 0;
+  std::size_t unconverged = 0;  // the first frame has nothing to register to
+  for (std::size_t k = 1; k < run.frames.size(); ++k) unconverged += run.frames[k].registration.converged ? 0 : 1;
   j["unconverged_frames"] = unconverged;
-  if (accuracy) j["accuracy"] = to_json(*accuracy);
+  const nlohmann::json a = to_json(accuracy);
+  if (!a.is_null()) j["accuracy"] = a;
   return j;
 }
 
+RunWriter::File::File(const std::filesystem::path& dir, const char* name)
+    : path_(dir / name), file_(std::fopen(path_.string().c_str(), "w"), &std::fclose) {
+  if (!file_) {
+    const char* why = std::strerror(errno);
+    throw InputError("output directory " + dir.string() + ": cannot write " + name + ": " + why);
+  }
+}
+
+void RunWriter::File::write(const std::string& text) {
+  if (std::fputs(text.c_str(), file_.get()) == EOF || std::fflush(file_.get()) != 0) fail();
+}
+
+void RunWriter::File::close() {
+  if (std::fclose(file_.release()) != 0) fail();
+}
+
+void RunWriter::File::fail() const {
+  const char* why = std::strerror(errno);
+  throw InputError("cannot write " + path_.string() + ": " + why);
+}
+
+RunWriter::RunWriter(const std::filesystem::path& dir)
+    : dir_(dir), kitti_(created(dir), "poses_kitti.txt"), tum_(dir, "poses_tum.txt"), frames_(dir, "frames.csv") {
+  frames_.write(frames_csv_header());
+}
+
+void RunWriter::add(const FrameResult& frame) {
+  kitti_.write(trajectory_line(frame.T_world_frame, frame.stamp, TrajectoryFormat::kKitti));
+  tum_.write(trajectory_line(frame.T_world_frame, frame.stamp, TrajectoryFormat::kTum));
+  frames_.write(frames_csv_row(frame));
+}
+
+void RunWriter::finish(const nlohmann::json& summary) {
+  kitti_.close();
+  tum_.close();
+  frames_.close();
+  File file(dir_, "summary.json");
+  file.write(summary.dump(2) + "\n");
+  file.close();
+}
+
 void write_run_outputs(const std::filesystem::path& dir, const RunDescription& d, const SequenceRun& run,
-                       const std::optional<AccuracyReport>& accuracy) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw InputError("cannot create output directory " + dir.string() + ": " + ec.message());
-  write_trajectory(dir / "poses_kitti.txt", run.trajectory, TrajectoryFormat::kKitti);
-  write_trajectory(dir / "poses_tum.txt", run.trajectory, TrajectoryFormat::kTum);
-  write_frames_csv(dir / "frames.csv", run.frames);
-  std::ofstream(dir / "summary.json") << make_summary(d, run, accuracy).dump(2) << "\n";
+                       const RunAccuracy& accuracy) {
+  RunWriter writer(dir);
+  for (const FrameResult& frame : run.frames) writer.add(frame);
+  writer.finish(make_summary(d, run, accuracy));
 }
 
 }  // namespace canyon

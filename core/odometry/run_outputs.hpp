@@ -1,13 +1,15 @@
 #pragma once
 // The files an odometry run leaves for the user's other tools: poses_kitti.txt and poses_tum.txt
 // (T_world_frame), frames.csv (one row per frame: stage times, iterations, inliers, degeneracy signals)
-// and summary.json (parameters, canyon's version and git revision, timing statistics, accuracy).
+// and summary.json (parameters, canyon's version and git revision, timing statistics, accuracy, the
+// scans skipped).
+#include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <nlohmann/json.hpp>
-#include <optional>
 #include <string>
 
-#include "core/odometry/accuracy.hpp"
+#include "core/odometry/run_accuracy.hpp"
 #include "core/odometry/run_sequence.hpp"
 
 namespace canyon {
@@ -22,13 +24,40 @@ struct RunDescription {
 // Per stage: mean, median, min, max, p99 (ms) and the count of Tukey outliers (above Q3 + 1.5 IQR).
 nlohmann::json timing_summary(const std::vector<FrameResult>& frames);
 
-void write_frames_csv(const std::filesystem::path& path, const std::vector<FrameResult>& frames);
+nlohmann::json make_summary(const RunDescription& description, const SequenceRun& run, const RunAccuracy& accuracy);
 
-nlohmann::json make_summary(const RunDescription& description, const SequenceRun& run,
-                            const std::optional<AccuracyReport>& accuracy);
+// Writes the files as the run goes: each frame's poses and row are flushed when it is added, so a run
+// that crashes or is killed leaves every finished frame on disk; summary.json comes last. Every write,
+// flush and close is checked: an error (a full disk) throws InputError naming the file.
+class RunWriter {
+ public:
+  // Creates `dir`, removes a previous summary.json and opens the three per-frame files, so a folder that
+  // cannot be written fails before any frame is processed.
+  explicit RunWriter(const std::filesystem::path& dir);
 
-// Creates `dir` and writes the four files.
+  void add(const FrameResult& frame);
+  // Writes summary.json and closes every file.
+  void finish(const nlohmann::json& summary);
+
+ private:
+  class File {
+   public:
+    File(const std::filesystem::path& dir, const char* name);
+    void write(const std::string& text);
+    void close();
+
+   private:
+    [[noreturn]] void fail() const;
+    std::filesystem::path path_;
+    std::unique_ptr<FILE, int (*)(FILE*)> file_;
+  };
+
+  std::filesystem::path dir_;
+  File kitti_, tum_, frames_;
+};
+
+// The four files of a finished run at once.
 void write_run_outputs(const std::filesystem::path& dir, const RunDescription& description, const SequenceRun& run,
-                       const std::optional<AccuracyReport>& accuracy);
+                       const RunAccuracy& accuracy);
 
 }  // namespace canyon

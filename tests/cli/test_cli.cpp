@@ -89,6 +89,7 @@ TEST_F(Cli, OdometryWritesTrajectoriesTimesAndSummary) {
     EXPECT_EQ(est.size(), 6u);
     const nlohmann::json s = nlohmann::json::parse(std::ifstream(out / method / "summary.json"));
     EXPECT_EQ(s["frames"], 6);
+    EXPECT_TRUE(s["skipped_frames"].empty());
     EXPECT_EQ(s["parameters"]["method"], method);
     EXPECT_TRUE(s["canyon"].contains("git_revision"));
     // This street runs 1 m a frame along walls and ground with little else: G-ICP's covariances keep the
@@ -122,12 +123,15 @@ TEST_F(Cli, BadInputNamesTheFileAndFails) {
   Result r = run("odometry " + (dir / "nowhere").string() + " -o " + (dir / "o").string());
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.output.find("nowhere"), std::string::npos) << r.output;
-  // A truncated scan inside a sequence.
+  // A truncated scan inside a sequence: skipped with a warning (exit 3), or with --strict an error.
   const auto seq = make_sequence(2);
   const auto bad = seq / "scans/000001.pcd";
   std::filesystem::resize_file(bad, std::filesystem::file_size(bad) / 2);
   r = run("odometry " + seq.string() + " --backend cpu -o " + (dir / "o2").string());
-  EXPECT_NE(r.status, 0);
+  EXPECT_EQ(r.exit_code(), 3) << r.output;
+  EXPECT_NE(r.output.find("000001.pcd"), std::string::npos) << r.output;
+  r = run("odometry " + seq.string() + " --backend cpu --strict -o " + (dir / "o3").string());
+  EXPECT_EQ(r.exit_code(), 1) << r.output;
   EXPECT_NE(r.output.find("000001.pcd"), std::string::npos) << r.output;
   // A scan with too few points for the method, named by its file.
   PointCloud tiny;
@@ -146,6 +150,94 @@ TEST_F(Cli, BadInputNamesTheFileAndFails) {
   r = run("register " + (dir / "tiny.pcd").string() + " " + (dir / "tiny.pcd").string() + " --neighbor-voxels 5");
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.output.find("neighbor_voxels"), std::string::npos) << r.output;
+}
+
+std::size_t lines_of(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::size_t n = 0;
+  for (std::string line; std::getline(in, line);) ++n;
+  return n;
+}
+
+// Scans 2 (truncated), 3 (every point (0, 0, 0)) and 4 (an empty file) of 7 cannot be used.
+TEST_F(Cli, UnusableScansAreSkippedAndListed) {
+  const auto seq = make_sequence(7);
+  const auto truncated = seq / "scans/000002.pcd";
+  std::filesystem::resize_file(truncated, std::filesystem::file_size(truncated) / 2);
+  PointCloud zeros;
+  zeros.points.assign(500, {0.0f, 0.0f, 0.0f});
+  write_scan(seq / "scans/000003.pcd", zeros);
+  std::filesystem::resize_file(seq / "scans/000004.pcd", 0);
+  const auto out = test::temp_dir("cli_skipped");
+  Result r = run("odometry " + seq.string() + " --backend cpu -o " + (out / "run").string());
+  ASSERT_EQ(r.exit_code(), 3) << r.output;
+  const nlohmann::json s = nlohmann::json::parse(std::ifstream(out / "run" / "summary.json"));
+  ASSERT_EQ(s["skipped_frames"].size(), 3u) << s.dump(2);
+  for (int k = 0; k < 3; ++k) {
+    const nlohmann::json& skipped = s["skipped_frames"][k];
+    const std::string file = skipped["file"];
+    EXPECT_EQ(skipped["index"], k + 2);
+    EXPECT_TRUE(contains(file, "00000" + std::to_string(k + 2) + ".pcd")) << file;
+    EXPECT_TRUE(contains(r.output, "warning: skipped")) << r.output;
+    EXPECT_TRUE(contains(r.output, file)) << r.output;
+  }
+  EXPECT_TRUE(contains(s["skipped_frames"][1]["reason"], "scan has 0 points")) << s.dump(2);
+  EXPECT_EQ(s["frames"], 4);
+  EXPECT_EQ(lines_of(out / "run" / "poses_kitti.txt"), 4u);
+  EXPECT_EQ(lines_of(out / "run" / "frames.csv"), 5u);
+  // The ground truth is matched by scan index, so the accuracy stays that of a clean run.
+  EXPECT_LT(s["accuracy"]["rpe_translation_m"]["rmse"].get<double>(), 0.05) << s.dump(2);
+
+  // --strict stops at scan 2 with exit code 1, leaving the two frames before it and no summary.
+  r = run("odometry " + seq.string() + " --backend cpu --strict -o " + (out / "strict").string());
+  EXPECT_EQ(r.exit_code(), 1) << r.output;
+  EXPECT_TRUE(contains(r.output, truncated.string())) << r.output;
+  EXPECT_EQ(lines_of(out / "strict" / "poses_kitti.txt"), 2u);
+  EXPECT_EQ(lines_of(out / "strict" / "poses_tum.txt"), 2u);
+  EXPECT_EQ(lines_of(out / "strict" / "frames.csv"), 3u);
+  EXPECT_FALSE(std::filesystem::exists(out / "strict" / "summary.json"));
+}
+
+TEST_F(Cli, AnOutputFolderThatCannotBeWrittenFailsBeforeTheFirstFrame) {
+  const auto seq = make_sequence(2);
+  const auto dir = test::temp_dir("cli_unwritable");
+  std::ofstream(dir / "a_file") << "not a folder\n";
+  const Result r = run("odometry " + seq.string() + " --backend cpu -o " + (dir / "a_file" / "run").string());
+  EXPECT_EQ(r.exit_code(), 1) << r.output;
+  EXPECT_TRUE(contains(r.output, "cannot create output directory " + (dir / "a_file" / "run").string())) << r.output;
+  EXPECT_FALSE(contains(r.output, "odometry 1/2")) << r.output;
+}
+
+// /dev/full opens and then fails every write with ENOSPC, as a full disk does.
+TEST_F(Cli, AFullDiskIsAnError) {
+  if (!std::filesystem::exists("/dev/full")) GTEST_SKIP() << "no /dev/full";
+  const auto seq = make_sequence(2);
+  const auto out = test::temp_dir("cli_full");
+  std::filesystem::create_symlink("/dev/full", out / "frames.csv");
+  const Result r = run("odometry " + seq.string() + " --backend cpu -o " + out.string());
+  EXPECT_EQ(r.exit_code(), 1) << r.output;
+  EXPECT_TRUE(contains(r.output, "cannot write " + (out / "frames.csv").string() + ": No space left on device"))
+      << r.output;
+}
+
+// One scan and a one-line ground truth: the odometry runs, the accuracy cannot, and says so.
+TEST_F(Cli, AnEvaluationThatCannotRunIsReportedAsSkipped) {
+  const auto seq = make_sequence(1);
+  const auto out = test::temp_dir("cli_one_scan");
+  const Result r = run("odometry " + seq.string() + " --backend cpu -o " + out.string());
+  ASSERT_EQ(r.exit_code(), 0) << r.output;
+  EXPECT_TRUE(contains(r.output, "accuracy skipped: RPE needs at least 2 poses")) << r.output;
+  const nlohmann::json s = nlohmann::json::parse(std::ifstream(out / "summary.json"));
+  EXPECT_TRUE(contains(s["accuracy"]["skipped"], "RPE needs at least 2 poses")) << s.dump(2);
+  EXPECT_EQ(lines_of(out / "poses_kitti.txt"), 1u);
+  EXPECT_EQ(lines_of(out / "frames.csv"), 2u);
+}
+
+TEST_F(Cli, OdometryHelpStatesTheExitCodes) {
+  const Result r = run("odometry --help");
+  EXPECT_EQ(r.exit_code(), 0) << r.output;
+  EXPECT_TRUE(contains(r.output, "Exit codes: 0")) << r.output;
+  EXPECT_TRUE(contains(r.output, "3 some scans were skipped")) << r.output;
 }
 
 TEST_F(Cli, CountsMustBeWholeAndNonNegative) {

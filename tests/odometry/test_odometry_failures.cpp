@@ -1,10 +1,15 @@
 // Frames that go wrong do not end a run: a registration that diverges to a non-finite pose keeps the
-// constant-velocity prediction, and frames missing between two stamps are guessed over.
+// constant-velocity prediction, and run_sequence skips a scan it cannot use (unless strict).
 #include <gtest/gtest.h>
 
+#include "core/io/scan_io.hpp"
 #include "core/odometry/odometry.hpp"
+#include "core/odometry/run_sequence.hpp"
+#include "core/types/error.hpp"
 #include "cpu/cpu_backend.hpp"
 #include "tests/support/synthetic_scene.hpp"
+#include "tests/support/synthetic_sequence.hpp"
+#include "tests/support/test_data.hpp"
 
 namespace canyon {
 namespace {
@@ -95,6 +100,56 @@ TEST(OdometryFailures, TheGuessSpansPeriodsWithoutAFrame) {
   EXPECT_NEAR(after_gap.registration.T_target_source.translation().x(), 3.0, 0.02);
   const FrameResult next = odometry.add_frame(scan_at(5.0), 0.5);
   EXPECT_NEAR(next.T_world_frame.translation().x(), 5.0, 0.02);
+}
+
+// A street of 6 scans, 1 m apart: scan 2 truncated, scan 3 every point (0, 0, 0), scan 4 an empty file.
+Sequence damaged_sequence() {
+  const auto dir = test::temp_dir("odometry_damaged");
+  test::write_street_sequence(dir, 6);
+  const auto truncated = dir / "scans/000002.pcd";
+  std::filesystem::resize_file(truncated, std::filesystem::file_size(truncated) / 2);
+  PointCloud zeros;
+  zeros.points.assign(1000, {0.0f, 0.0f, 0.0f});
+  write_scan(dir / "scans/000003.pcd", zeros);
+  std::filesystem::resize_file(dir / "scans/000004.pcd", 0);
+  return open_sequence(dir);
+}
+
+TEST(OdometryFailures, UnusableScansAreSkippedAndTheRunGoesOn) {
+  const Sequence sequence = damaged_sequence();
+  cpu::CpuBackend backend(2);
+  std::vector<std::size_t> reported;
+  RunOptions options;
+  options.on_skip = [&](const SkippedFrame& s) { reported.push_back(s.index); };
+  const SequenceRun run = run_sequence(sequence, backend, OdometryParams{}, options);
+  EXPECT_EQ(reported, (std::vector<std::size_t>{2, 3, 4}));
+  ASSERT_EQ(run.skipped.size(), 3u);
+  for (const SkippedFrame& s : run.skipped) {
+    EXPECT_EQ(s.file, sequence.scans[s.index]);
+    EXPECT_NE(s.reason.find(s.file.string()), std::string::npos) << s.reason;
+  }
+  EXPECT_NE(run.skipped[1].reason.find("scan has 0 points"), std::string::npos) << run.skipped[1].reason;
+  ASSERT_EQ(run.frames.size(), 3u);
+  EXPECT_EQ(run.frames[2].index, 5u);
+  ASSERT_EQ(run.trajectory.size(), 3u);
+  // Scan 5 is registered to scan 1, 4 m back, from the last motion extrapolated over the 4 periods between.
+  EXPECT_NEAR(run.trajectory.poses[2].translation().x(), 5.0, 0.05);
+}
+
+TEST(OdometryFailures, StrictStopsAtTheFirstUnusableScan) {
+  const Sequence sequence = damaged_sequence();
+  cpu::CpuBackend backend(2);
+  RunOptions options;
+  options.strict = true;
+  std::size_t frames = 0;
+  options.on_frame = [&](const FrameResult&) { ++frames; };
+  try {
+    run_sequence(sequence, backend, OdometryParams{}, options);
+    ADD_FAILURE() << "a truncated scan was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("000002.pcd"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(frames, 2u);
 }
 
 }  // namespace

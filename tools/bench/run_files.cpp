@@ -3,7 +3,6 @@
 #include <array>
 #include <fstream>
 #include <map>
-#include <sstream>
 
 #include "core/io/trajectory_io.hpp"
 #include "core/types/error.hpp"
@@ -21,10 +20,23 @@ nlohmann::json read_json(const std::filesystem::path& path) {
   }
 }
 
+// Cells split at commas outside quotes; a quoted cell (a stop reason with a comma) loses its quotes.
 std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> cells;
-  std::stringstream in(line);
-  for (std::string cell; std::getline(in, cell, ',');) cells.push_back(cell);
+  std::vector<std::string> cells(1);
+  bool quoted = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (c == '"' && quoted && i + 1 < line.size() && line[i + 1] == '"') {
+      cells.back() += '"';
+      ++i;
+    } else if (c == '"') {
+      quoted = !quoted;
+    } else if (c == ',' && !quoted) {
+      cells.emplace_back();
+    } else {
+      cells.back() += c;
+    }
+  }
   return cells;
 }
 

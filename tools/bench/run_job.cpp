@@ -1,24 +1,10 @@
 #include "tools/bench/run_job.hpp"
 
-#include <optional>
-
 #include "core/odometry/run_outputs.hpp"
 #include "tools/bench/run_files.hpp"
 #include "tools/backends/backend_factory.hpp"
 
 namespace canyon::bench {
-namespace {
-
-// The ground truth of the frames run, as `canyon odometry` evaluates it.
-std::optional<AccuracyReport> accuracy_of(const Sequence& sequence, const Trajectory& estimate) {
-  if (!sequence.ground_truth || sequence.ground_truth->size() < estimate.size()) return std::nullopt;
-  Trajectory gt;
-  for (std::size_t i = 0; i < estimate.size(); ++i)
-    gt.push_back(sequence.ground_truth->stamps[i], sequence.ground_truth->poses[i]);
-  return evaluate_accuracy(gt, estimate);
-}
-
-}  // namespace
 
 std::size_t job_frames(const BenchPlan& plan, const BenchJob& job, const JobSettings& settings) {
   const std::size_t scans = plan.sequences[job.sequence].sequence.scans.size();
@@ -36,9 +22,14 @@ bool run_job(const BenchPlan& plan, const BenchJob& job, const std::filesystem::
   try {
     validate(params);
     auto backend = make_backend(parse_backend_kind(job.backend), settings.threads);
-    const SequenceRun run = run_sequence(sequence, *backend, params, progress, job_frames(plan, job, settings));
+    RunOptions options;
+    options.max_frames = job_frames(plan, job, settings);
+    // The report pairs a run's poses with the ground truth by position, which a skipped scan would shift.
+    options.strict = true;
+    options.progress = progress;
+    const SequenceRun run = run_sequence(sequence, *backend, params, options);
     const RunDescription description{sequence.root.string(), backend->name(), settings.threads, params};
-    write_run_outputs(dir, description, run, accuracy_of(sequence, run.trajectory));
+    write_run_outputs(dir, description, run, evaluate_run_accuracy(sequence, run));
     return true;
   } catch (const std::exception& e) {
     error = e.what();

@@ -1,8 +1,7 @@
 // canyon odometry SEQ -o OUT: the main job. Runs the odometry over a sequence directory and writes the
-// trajectory (KITTI and TUM), per-frame stage times and a summary; evaluates against ground truth when the
-// sequence has it.
+// trajectory (KITTI and TUM) and per-frame stage times as it goes, then a summary; evaluates against ground
+// truth when the sequence has it.
 #include <cstdio>
-#include <optional>
 
 #include "core/io/sequence.hpp"
 #include "core/odometry/run_outputs.hpp"
@@ -13,22 +12,36 @@
 namespace canyon::cli {
 namespace {
 
+// Exit codes, as the help text states them.
+constexpr int kExitSkippedFrames = 3;
+constexpr const char* kExitCodes =
+    "Exit codes: 0 every scan has a pose; 3 some scans were skipped (corrupt, empty or all-zero; summary.json "
+    "lists them); 1 an error, or with --strict a scan that cannot be used; 100 and up a bad command line. The "
+    "outputs written so far are kept.";
+
 struct OdometryOptions {
   std::string sequence;
   std::string output;
   double period = 0.1;
   std::size_t max_frames = 0;
+  bool strict = false;
   PipelineOptions pipeline;
 };
 
 void print_table(const nlohmann::json& summary, const std::string& out) {
+  if (summary["time_ms"].empty()) {
+    std::printf("\nno frame was registered; outputs in %s\n", out.c_str());
+    return;
+  }
   std::printf("\n%-10s %8s %8s %8s %8s  (ms per frame)\n", "stage", "mean", "median", "p99", "max");
   for (const char* s : kStageNames) {
     const auto& t = summary["time_ms"][s];
     std::printf("%-10s %8.2f %8.2f %8.2f %8.2f\n", s, t["mean"].get<double>(), t["median"].get<double>(),
                 t["p99"].get<double>(), t["max"].get<double>());
   }
-  if (summary.contains("accuracy")) {
+  if (summary.contains("accuracy") && summary["accuracy"].contains("skipped")) {
+    std::printf("\nagainst ground truth: skipped (%s)\n", summary["accuracy"]["skipped"].get<std::string>().c_str());
+  } else if (summary.contains("accuracy")) {
     const auto& a = summary["accuracy"];
     std::printf("\nagainst ground truth:\n");
     std::printf("  RPE translation (1 frame)  rmse %.4f m    mean %.4f m    max %.4f m\n",
@@ -41,34 +54,41 @@ void print_table(const nlohmann::json& summary, const std::string& out) {
                 int(11 - a["ape_alignment"].get<std::string>().size()), "", a["ape_translation_m"]["rmse"].get<double>(),
                 a["ape_translation_m"]["max"].get<double>());
   }
-  std::printf("\n%zu frames, %.1f frames/s; outputs in %s (poses_kitti.txt, poses_tum.txt, frames.csv, "
-              "summary.json)\n",
-              summary["frames"].get<std::size_t>(), summary["frames_per_second"].get<double>(), out.c_str());
+  std::printf(
+      "\n%zu frames (%zu scans skipped), %.1f frames/s; outputs in %s (poses_kitti.txt, poses_tum.txt, "
+      "frames.csv, summary.json)\n",
+      summary["frames"].get<std::size_t>(), summary["skipped_frames"].size(),
+      summary["frames_per_second"].get<double>(), out.c_str());
 }
 
 int run(const OdometryOptions& o) {
   const OdometryParams params = resolve_params(o.pipeline);
   const Sequence sequence = open_sequence(o.sequence, o.period);
   auto backend = make_backend(o.pipeline);
+  RunWriter writer(o.output);  // before the first frame: a folder that cannot be written fails now
   const std::size_t n = o.max_frames && o.max_frames < sequence.scans.size() ? o.max_frames : sequence.scans.size();
   std::fprintf(stderr, "canyon odometry: %zu scans of %s, method %s, backend %s\n", n, o.sequence.c_str(),
                params.method.c_str(), backend->name().c_str());
   Progress progress("odometry", n);
-  const SequenceRun result = run_sequence(
-      sequence, *backend, params, [&](std::size_t done, std::size_t) { progress.update(done); }, n);
+  RunOptions options;
+  options.max_frames = n;
+  options.strict = o.strict;
+  options.progress = [&](std::size_t done, std::size_t) { progress.update(done); };
+  options.on_frame = [&](const FrameResult& frame) { writer.add(frame); };
+  options.on_skip = [&](const SkippedFrame& s) { progress.note("canyon odometry: warning: skipped " + s.reason); };
+  const SequenceRun result = run_sequence(sequence, *backend, params, options);
   progress.finish();
 
-  std::optional<AccuracyReport> accuracy;
-  if (sequence.ground_truth && sequence.ground_truth->size() >= result.trajectory.size()) {
-    Trajectory gt;
-    for (std::size_t i = 0; i < result.trajectory.size(); ++i)
-      gt.push_back(sequence.ground_truth->stamps[i], sequence.ground_truth->poses[i]);
-    accuracy = evaluate_accuracy(gt, result.trajectory);
-  }
-  RunDescription d{o.sequence, backend->name(), o.pipeline.threads, params};
-  write_run_outputs(o.output, d, result, accuracy);
-  print_table(make_summary(d, result, accuracy), o.output);
-  return 0;
+  const RunAccuracy accuracy = evaluate_run_accuracy(sequence, result);
+  if (!accuracy.skipped.empty()) progress.note("canyon odometry: accuracy skipped: " + accuracy.skipped);
+  const RunDescription description{o.sequence, backend->name(), o.pipeline.threads, params};
+  const nlohmann::json summary = make_summary(description, result, accuracy);
+  writer.finish(summary);
+  print_table(summary, o.output);
+  if (result.skipped.empty()) return 0;
+  progress.note("canyon odometry: " + std::to_string(result.skipped.size()) + " of " + std::to_string(n) +
+                " scans skipped (summary.json lists them)");
+  return kExitSkippedFrames;
 }
 
 }  // namespace
@@ -82,6 +102,8 @@ Command add_odometry_command(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--max-frames", o->max_frames, "stop after this many frames (0: all)")
       ->check(count_validator());
+  sub->add_flag("--strict", o->strict, "stop at a scan that cannot be read or registered instead of skipping it");
+  sub->footer(kExitCodes);
   add_pipeline_options(*sub, o->pipeline);
   return [o] { return run(*o); };
 }

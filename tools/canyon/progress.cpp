@@ -28,6 +28,11 @@ void Progress::update(std::size_t done) {
   std::fflush(stderr);
 }
 
+void Progress::note(const std::string& line) {
+  std::fprintf(stderr, "%s%s\n", tty_ ? "\r\33[K" : "", line.c_str());
+  std::fflush(stderr);
+}
+
 void Progress::finish() {
   if (tty_) std::fprintf(stderr, "\n");
 }

@@ -11,6 +11,8 @@ class Progress {
  public:
   Progress(std::string what, std::size_t total);
   void update(std::size_t done);
+  // A line of its own on stderr; on a terminal it replaces the progress line, which the next update redraws.
+  void note(const std::string& line);
   void finish();
 
  private:
