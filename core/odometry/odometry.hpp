@@ -15,7 +15,7 @@
 namespace canyon {
 
 struct FrameResult {
-  std::size_t index = 0;
+  std::size_t index = 0;  // frames added before this one; run_sequence sets the scan's index in the sequence
   double stamp = 0.0;
   Eigen::Isometry3d T_world_frame = Eigen::Isometry3d::Identity();
   RegistrationResult registration;  // of this frame to its target (empty for the first frame)

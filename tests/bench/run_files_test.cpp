@@ -1,9 +1,10 @@
 // frames.csv read back as the report reads it: a stop reason with a comma or a quote is one quoted cell.
+#include "tools/bench/run_files.hpp"
+
 #include <gtest/gtest.h>
 
 #include "core/odometry/run_outputs.hpp"
 #include "tests/support/test_data.hpp"
-#include "tools/bench/run_files.hpp"
 
 namespace canyon::bench {
 namespace {

@@ -27,8 +27,8 @@ struct CommandRun {
 
 // Runs the canyon binary with `args`, capturing stdout (and stderr, when asked).
 CommandRun run_canyon(const std::string& args, bool with_stderr = false) {
-  const std::string command = "timeout 30 " + (test::bin_dir() / "canyon").string() + " " + args +
-                              (with_stderr ? " 2>&1" : " 2>/dev/null");
+  const std::string command =
+      "timeout 30 " + (test::bin_dir() / "canyon").string() + " " + args + (with_stderr ? " 2>&1" : " 2>/dev/null");
   CommandRun r;
   FILE* pipe = popen(command.c_str(), "r");
   if (pipe == nullptr) return r;

@@ -100,8 +100,7 @@ Command add_odometry_command(CLI::App& app) {
   sub->add_option("-o,--output", o->output, "output directory")->required();
   sub->add_option("--period", o->period, "seconds between scans when neither times.txt nor file names give stamps")
       ->capture_default_str();
-  sub->add_option("--max-frames", o->max_frames, "stop after this many frames (0: all)")
-      ->check(count_validator());
+  sub->add_option("--max-frames", o->max_frames, "stop after this many frames (0: all)")->check(count_validator());
   sub->add_flag("--strict", o->strict, "stop at a scan that cannot be read or registered instead of skipping it");
   sub->footer(kExitCodes);
   add_pipeline_options(*sub, o->pipeline);
