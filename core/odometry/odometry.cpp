@@ -3,10 +3,23 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/math/se3.hpp"
 #include "core/odometry/deskew.hpp"
-#include "core/types/error.hpp"
 
 namespace canyon {
+namespace {
+
+// Beyond this many periods without a frame, extrapolating the last motion says nothing more.
+constexpr int kMaxExtrapolatedPeriods = 10;
+
+// Whole periods from the last frame to this one: more than 1 when scans were skipped or dropped, so that
+// the constant-velocity guess covers each. Stamps a little off the period round to 1.
+int periods_since_last_frame(double period, double last_period) {
+  if (!(period > 0.0)) return 1;
+  return int(std::lround(std::clamp(period / last_period, 1.0, double(kMaxExtrapolatedPeriods))));
+}
+
+}  // namespace
 
 Odometry::Odometry(Backend& backend, const OdometryParams& params)
     : backend_(backend), params_(params), step_(backend, params) {}
@@ -38,7 +51,12 @@ FrameResult Odometry::add_frame(const PointCloud& scan, double stamp) {
   const bool deskewing = params_.deskew && scan.has_time() && !first;
 
   // preprocess, features, optimize: the frame step, against the previous frame or the local map.
-  const Eigen::Isometry3d prediction = first ? Eigen::Isometry3d::Identity() : trajectory_.poses.back() * velocity_;
+  const int steps = first ? 1 : periods_since_last_frame(period, last_period_);
+  Eigen::Isometry3d prediction = Eigen::Isometry3d::Identity();
+  if (!first) {
+    prediction = trajectory_.poses.back();
+    for (int k = 0; k < steps; ++k) prediction = prediction * velocity_;
+  }
   Stopwatch deskew_time;
   const PointCloud undistorted = deskewing ? deskew(scan, velocity_, last_period_) : PointCloud();
   const double deskew_ms = deskew_time.lap();
@@ -48,15 +66,23 @@ FrameResult Odometry::add_frame(const PointCloud& scan, double stamp) {
   r.points = frame.points;
   r.times = frame.times;
   r.times.preprocess += deskew_ms;
+  // The motion is committed only once the frame is through, so a scan that throws leaves the odometry as it was.
   Eigen::Isometry3d T_world_frame = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d velocity = velocity_;
+  double motion_period = last_period_;
   if (!first) {
     r.registration = frame.registration;
     T_world_frame = T_world_target_ * r.registration.T_target_source;
     if (!T_world_frame.matrix().allFinite()) {
-      throw InputError("registration of frame " + std::to_string(r.index) + " produced a non-finite pose");
+      // One diverged registration must not end a run: the frame keeps the constant-velocity guess.
+      T_world_frame = prediction;
+      r.registration.T_target_source = T_world_target_.inverse() * prediction;
+      r.registration.converged = false;
+      r.registration.stop = "non-finite pose, kept the prediction";
     }
-    velocity_ = trajectory_.poses.back().inverse() * T_world_frame;
-    if (period > 0.0) last_period_ = period;
+    velocity = trajectory_.poses.back().inverse() * T_world_frame;
+    if (steps > 1) velocity = se3_exp(se3_log(velocity) / double(steps));
+    if (period > 0.0) motion_period = period / steps;
   }
   r.T_world_frame = T_world_frame;
 
@@ -67,8 +93,10 @@ FrameResult Odometry::add_frame(const PointCloud& scan, double stamp) {
     // The scan was undistorted with the previous frame's motion; before it becomes a target, undistort it
     // again with its own, just estimated. Otherwise each target carries the last estimate's error and the
     // next registration inherits it, which diverges on a turning drive.
-    cloud = step_.run(deskew(scan, velocity_, last_period_), nullptr, Eigen::Isometry3d::Identity()).cloud;
+    cloud = step_.run(deskew(scan, velocity, motion_period), nullptr, Eigen::Isometry3d::Identity()).cloud;
   }
+  velocity_ = velocity;
+  last_period_ = motion_period;
   if (params_.scan_to_model) {
     r.times.map = stage.lap();
     if (is_new_keyframe(T_world_frame)) {

@@ -15,7 +15,7 @@
 namespace canyon {
 
 struct FrameResult {
-  std::size_t index = 0;
+  std::size_t index = 0;  // frames added before this one; run_sequence sets the scan's index in the sequence
   double stamp = 0.0;
   Eigen::Isometry3d T_world_frame = Eigen::Isometry3d::Identity();
   RegistrationResult registration;  // of this frame to its target (empty for the first frame)
@@ -31,7 +31,9 @@ class Odometry {
   Odometry(Backend& backend, const OdometryParams& params);
 
   // Throws InputError when the scan is too small for the method (fewer points than covariance
-  // estimation needs, or too few correspondences to constrain the pose).
+  // estimation needs, or too few correspondences to constrain the pose); the odometry is then unchanged,
+  // so the caller may skip the scan and go on. A registration that ends at a non-finite pose keeps the
+  // constant-velocity prediction and is marked unconverged.
   FrameResult add_frame(const PointCloud& scan, double stamp);
 
   const Trajectory& trajectory() const { return trajectory_; }
@@ -50,8 +52,8 @@ class Odometry {
   OdometryParams params_;
   FrameStep step_;
   Trajectory trajectory_;
-  Eigen::Isometry3d velocity_ = Eigen::Isometry3d::Identity();  // T_prev_cur of the last frame
-  double last_period_ = 0.1;
+  Eigen::Isometry3d velocity_ = Eigen::Isometry3d::Identity();  // T_prev_cur of the last frame, per period
+  double last_period_ = 0.1;                                    // seconds
 
   // Scan-to-scan: the previous frame's target. Scan-to-model: the local map, in the newest keyframe's frame.
   std::unique_ptr<BackendTarget> target_;
