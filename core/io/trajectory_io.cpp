@@ -1,6 +1,8 @@
 #include "core/io/trajectory_io.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <optional>
 #include <string>
@@ -56,15 +58,51 @@ void for_each_data_line(const std::string& text, OnLine on_line) {
   }
 }
 
+// Rotations printed with few decimals, as many tools write them, are orthonormal only to about the last
+// digit. Up to 1e-6 (KITTI's own ground truth reaches 2.2e-7, ORB-SLAM2's output 8.2e-7) a rotation is
+// taken as it is, as evo takes it; beyond that evo refuses the file, and canyon replaces each such rotation
+// by the nearest one and says so once per file. A matrix that is no rotation (all zero, a reflection, far
+// from orthonormal) is an error.
+constexpr double kOrthonormalTolerance = 1e-6;
+constexpr double kRotationLimit = 1e-2;
+
+struct RotationRepairs {
+  std::size_t count = 0;
+  double worst = 0.0;
+};
+
+void check_rotation(Eigen::Isometry3d& pose, const std::filesystem::path& file, std::size_t line,
+                    RotationRepairs& repairs) {
+  const Eigen::Matrix3d R = pose.linear();
+  const double deviation = (R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
+  if (!(deviation <= kRotationLimit) || !(R.determinant() > 0.0)) {
+    fail_line(file, line, "the 3x3 part is not a rotation (R^T R differs from I by " + std::to_string(deviation) +
+                              ", determinant " + std::to_string(R.determinant()) + ")");
+  }
+  if (deviation <= kOrthonormalTolerance) return;
+  pose = orthonormalized(pose);
+  ++repairs.count;
+  repairs.worst = std::max(repairs.worst, deviation);
+}
+
 Trajectory read_kitti(const std::filesystem::path& file, const std::string& text) {
   Trajectory trajectory;
+  RotationRepairs repairs;
   for_each_data_line(text, [&](const Words& words, std::size_t line) {
     if (words.size() != 12) {
       fail_line(file, line,
                 "expected 12 numbers (the row-major top 3x4 of a pose), found " + std::to_string(words.size()));
     }
-    trajectory.push_back(static_cast<double>(trajectory.size()), from_rows(parse_values(words, 0, file, line)));
+    Eigen::Isometry3d pose = from_rows(parse_values(words, 0, file, line));
+    check_rotation(pose, file, line, repairs);
+    trajectory.push_back(static_cast<double>(trajectory.size()), pose);
   });
+  if (repairs.count > 0) {
+    std::fprintf(stderr,
+                 "canyon: warning: %s: %zu rotations are orthonormal only to %.1e (printed with few decimals?); "
+                 "each was replaced by the nearest rotation\n",
+                 file.string().c_str(), repairs.count, repairs.worst);
+  }
   return trajectory;
 }
 

@@ -1,9 +1,12 @@
 // KITTI and TUM trajectories and KITTI calibrations: exact round trips, normalised quaternions, line-numbered errors.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <fstream>
 #include <random>
 
 #include "core/io/trajectory_io.hpp"
+#include "core/types/error.hpp"
 #include "tests/io/io_fixtures.hpp"
 #include "tests/support/test_data.hpp"
 
@@ -96,6 +99,37 @@ TEST(TrajectoryIo, MalformedLinesNameTheLine) {
   broken.stamps.pop_back();
   EXPECT_INPUT_ERROR([&] { write_trajectory(dir / "w.txt", broken, TrajectoryFormat::kTum); }, "w.txt",
                      "2 stamps for 3 poses");
+}
+
+// Rotations printed with 4 decimals are orthonormal to ~1e-4 only: read as the nearest rotation (with a
+// warning); a matrix that is no rotation (all zero, a reflection) is an error naming the file and line.
+TEST(TrajectoryIo, KittiRotationsAreOrthonormalOrRefused) {
+  const auto dir = test::temp_dir("io_traj_rotations");
+  {
+    std::ofstream f(dir / "four_decimals.txt");
+    f << "0.8660 -0.5000 0.0000 1.0 0.5000 0.8660 0.0000 2.0 0.0000 0.0000 1.0000 3.0\n";
+    f << "1 0 0 0 0 1 0 0 0 0 1 0\n";
+  }
+  const Trajectory t = read_trajectory(dir / "four_decimals.txt", TrajectoryFormat::kKitti);
+  ASSERT_EQ(t.size(), 2u);
+  const Eigen::Matrix3d R = t.poses[0].linear();
+  EXPECT_LT((R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_NEAR(R(0, 0), std::cos(M_PI / 6), 1e-4);
+  EXPECT_EQ(t.poses[0].translation(), Eigen::Vector3d(1.0, 2.0, 3.0));
+  EXPECT_TRUE(t.poses[1].matrix() == Eigen::Matrix4d::Identity());
+
+  for (const char* bad : {"0 0 0 1 0 0 0 2 0 0 0 3", "-1 0 0 0 0 1 0 0 0 0 1 0", "1 0 0 0 0 1 0.1 0 0 0 1 0"}) {
+    std::ofstream(dir / "bad.txt") << "1 0 0 0 0 1 0 0 0 0 1 0\n" << bad << "\n";
+    try {
+      read_trajectory(dir / "bad.txt", TrajectoryFormat::kKitti);
+      ADD_FAILURE() << "accepted " << bad;
+    } catch (const InputError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find("bad.txt"), std::string::npos) << what;
+      EXPECT_NE(what.find("line 2"), std::string::npos) << what;
+      EXPECT_NE(what.find("not a rotation"), std::string::npos) << what;
+    }
+  }
 }
 
 TEST(TrajectoryIo, KittiCalibrationWithOrWithoutLabels) {
