@@ -159,13 +159,17 @@ void update_from_json(OdometryParams& p, const json& j, const std::string& sourc
 }
 
 void update_from_file(OdometryParams& params, const std::filesystem::path& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw InputError("config " + path.string() + ": is a directory");
   std::ifstream in(path);
   if (!in) throw InputError("config " + path.string() + ": cannot open");
   json j;
   try {
     j = json::parse(in);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // syntax errors, and numbers beyond double (1e400)
     throw InputError("config " + path.string() + ": not valid JSON (" + e.what() + ")");
+  } catch (const std::exception& e) {  // a read error
+    throw InputError("config " + path.string() + ": cannot read (" + e.what() + ")");
   }
   if (j.contains("parameters") && j["parameters"].is_object()) j = j["parameters"];
   update_from_json(params, j, "config " + path.string());

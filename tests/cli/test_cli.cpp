@@ -77,6 +77,32 @@ TEST_F(Cli, UnknownMethodAndSearchNamesListTheRegisteredOnes) {
   EXPECT_NE(s.output.find("kdtree, direct26, direct7, direct1"), std::string::npos) << s.output;
 }
 
+// Numeric flags out of range are short, readable errors: no run that fills the disk, no 309-digit DBL_MAX.
+TEST_F(Cli, OutOfRangeNumbersAreReadableErrors) {
+  const auto out = test::temp_dir("cli_ranges");
+  const Result frames = run("simulate --frames 99999999999999999999 -o " + (out / "sim").string());
+  EXPECT_NE(frames.status, 0);
+  EXPECT_NE(frames.output.find("1000000"), std::string::npos) << frames.output;
+  EXPECT_FALSE(std::filesystem::exists(out / "sim" / "scans"));
+  const Result delta = run("bench report " + out.string() + " --delta-meters -1 -o " + (out / "r").string());
+  EXPECT_NE(delta.status, 0);
+  EXPECT_NE(delta.output.find("finite number of metres"), std::string::npos) << delta.output;
+  EXPECT_EQ(delta.output.find("17976931348623"), std::string::npos) << delta.output;
+}
+
+TEST_F(Cli, ConfigErrorsNameTheFile) {
+  const auto dir = test::temp_dir("cli_config");
+  std::ofstream(dir / "huge.json") << R"({"voxel_resolution": 1e400})";
+  std::filesystem::create_directories(dir / "folder.json");
+  const auto seq = make_sequence(2);
+  for (const char* name : {"huge.json", "folder.json"}) {
+    const Result r = run("odometry " + seq.string() + " --backend cpu --config " + (dir / name).string() + " -o " +
+                         (dir / "out").string());
+    EXPECT_NE(r.status, 0) << name;
+    EXPECT_NE(r.output.find(std::string("config ") + (dir / name).string()), std::string::npos) << r.output;
+  }
+}
+
 TEST_F(Cli, OdometryWritesTrajectoriesTimesAndSummary) {
   const auto seq = make_sequence(6);
   const auto out = test::temp_dir("cli_out");

@@ -4,7 +4,9 @@
 //   canyon bench report RUN... -o REPORT   the report alone, from run directories (the workflow's last rule)
 //   canyon bench plan --sequences SEQ...   the runs as JSON, for the workflow
 #include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 
 #include "core/types/error.hpp"
@@ -118,8 +120,17 @@ void add_matrix_options(CLI::App& app, BenchOptions& o) {
 
 void add_report_options(CLI::App& app, BenchOptions& o) {
   app.add_option("-o,--output", o.output, "report directory");
+  // CLI11's NonNegativeNumber names its range up to DBL_MAX in all 309 digits: say it in words instead.
+  const CLI::Validator metres(
+      [](std::string& text) {
+        char* end = nullptr;
+        const double v = std::strtod(text.c_str(), &end);
+        const bool ok = end != text.c_str() && *end == '\0' && std::isfinite(v) && v >= 0.0;
+        return ok ? std::string() : "must be a finite number of metres, 0 or more, not '" + text + "'";
+      },
+      "METRES");
   app.add_option("--delta-meters", o.delta_meters, "also RPE over pose pairs this many metres of path apart")
-      ->check(CLI::NonNegativeNumber);
+      ->check(metres);
   app.add_flag("--no-figures", o.no_figures, "tables and summary.json only (no Python needed)");
 }
 

@@ -53,7 +53,10 @@ Command add_simulate_command(CLI::App& app) {
   sub->add_option("--preset", o->preset, "open, canyon, corridor or viaduct")
       ->check(CLI::IsMember({"open", "canyon", "corridor", "viaduct"}))
       ->capture_default_str();
-  sub->add_option("--frames", o->frames, "number of sweeps")->check(CLI::PositiveNumber)->capture_default_str();
+  // At most a million sweeps (28 hours at 10 Hz, ~1.5 TB of scans): more is a typing error, not a drive.
+  sub->add_option("--frames", o->frames, "number of sweeps (1 to 1000000)")
+      ->check(CLI::Range(std::size_t(1), std::size_t(1000000)))
+      ->capture_default_str();
   sub->add_option("--seed", o->seed, "seed of the city, the traffic and the noise")->capture_default_str();
   sub->add_option("--sensor", o->sensor, "hdl32e, vlp16 or hdl64e")
       ->check(CLI::IsMember({"hdl32e", "vlp16", "hdl64e"}))
