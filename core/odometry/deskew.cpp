@@ -1,19 +1,35 @@
 #include "core/odometry/deskew.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include "core/math/se3.hpp"
 
 namespace canyon {
 
+namespace {
+
+// A point's time offset from the stamp is usable when it is finite and within a few sweeps of it; a NaN,
+// an infinity or 1e300 from a broken driver field would otherwise turn the whole sweep into NaN.
+constexpr double kUsableSweeps = 10.0;
+
+bool usable(double t, double frame_period) { return std::isfinite(t) && std::fabs(t) <= kUsableSweeps * frame_period; }
+
+}  // namespace
+
 PointCloud deskew(const PointCloud& cloud, const Eigen::Isometry3d& motion, double frame_period) {
-  if (!cloud.has_time() || frame_period <= 0.0) return cloud;
+  if (!cloud.has_time() || !(frame_period > 0.0)) return cloud;
+  double tmin = INFINITY, tmax = -INFINITY;
+  for (const double t : cloud.time) {
+    if (!usable(t, frame_period)) continue;
+    tmin = std::min(tmin, t);
+    tmax = std::max(tmax, t);
+  }
+  if (!(tmin <= tmax)) return cloud;  // no usable time at all
   const Vector6d xi = se3_log(motion);
   // The exponential is evaluated at 1024 instants across the sweep rather than once a point: the error is
   // below a micrometre for any realistic motion, at a fraction of the cost.
-  const auto [tmin_it, tmax_it] = std::minmax_element(cloud.time.begin(), cloud.time.end());
-  const double tmin = *tmin_it, tmax = *tmax_it;
   constexpr int kSteps = 1024;
   const double span = std::max(tmax - tmin, 1e-9);
   std::vector<Rigidf> table(kSteps + 1);
@@ -23,6 +39,7 @@ PointCloud deskew(const PointCloud& cloud, const Eigen::Isometry3d& motion, doub
   }
   PointCloud out = cloud;
   for (std::size_t i = 0; i < cloud.size(); ++i) {
+    if (!usable(cloud.time[i], frame_period)) continue;  // measured at an unknown instant: left as it is
     const int s = int(std::lround((cloud.time[i] - tmin) / span * kSteps));
     out.points[i] = apply(table[std::clamp(s, 0, kSteps)], cloud.points[i]);
   }
