@@ -20,4 +20,18 @@ PclCloud::Ptr voxel_grid(const std::vector<float>& xyz, float leaf) {
   return out;
 }
 
+Eigen::Matrix4f to_pcl_pose(const RowMajorPose& pose) {
+  Eigen::Matrix4f m;
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) m(r, c) = float(pose[4 * r + c]);
+  return m;
+}
+
+RowMajorPose from_pcl_pose(const Eigen::Matrix4f& pose) {
+  RowMajorPose out;
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) out[4 * r + c] = pose(r, c);
+  return out;
+}
+
 }  // namespace canyon::bench

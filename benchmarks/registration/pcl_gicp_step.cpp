@@ -29,19 +29,14 @@ PclGicpStep PclGicp::step(const std::vector<float>& xyz, const RowMajorPose& gue
   const PclCloud::Ptr cloud = voxel_grid(xyz, impl_->settings.leaf);
   out.voxel_grid_ms = ms_since(start);
   const auto align_start = std::chrono::steady_clock::now();
-  Eigen::Matrix4f guess_f;
-  for (int r = 0; r < 4; ++r)
-    for (int c = 0; c < 4; ++c) guess_f(r, c) = float(guess[4 * r + c]);
   impl_->gicp.setInputSource(cloud);
   PclCloud aligned;
-  impl_->gicp.align(aligned, guess_f);
+  impl_->gicp.align(aligned, to_pcl_pose(guess));
   out.align_ms = ms_since(align_start);
   out.total_ms = ms_since(start);
   out.points = cloud->size();
   out.converged = impl_->gicp.hasConverged();
-  const Eigen::Matrix4f T = impl_->gicp.getFinalTransformation();
-  for (int r = 0; r < 4; ++r)
-    for (int c = 0; c < 4; ++c) out.T_target_source[4 * r + c] = T(r, c);
+  out.T_target_source = from_pcl_pose(impl_->gicp.getFinalTransformation());
   return out;
 }
 

@@ -33,21 +33,16 @@ PclNdtStep PclNdt::step(const std::vector<float>& xyz, const RowMajorPose& guess
   const PclCloud::Ptr cloud = voxel_grid(xyz, impl_->settings.leaf);
   out.voxel_grid_ms = ms_since(start);
   const auto align_start = std::chrono::steady_clock::now();
-  Eigen::Matrix4f guess_f;
-  for (int r = 0; r < 4; ++r)
-    for (int c = 0; c < 4; ++c) guess_f(r, c) = float(guess[4 * r + c]);
   impl_->ndt.setInputSource(cloud);
   PclCloud aligned;
-  impl_->ndt.align(aligned, guess_f);
+  impl_->ndt.align(aligned, to_pcl_pose(guess));
   out.align_ms = ms_since(align_start);
   const auto target_start = std::chrono::steady_clock::now();
   impl_->ndt.setInputTarget(cloud);
   out.target_ms = ms_since(target_start);
   out.total_ms = ms_since(start);
   out.iterations = impl_->ndt.getFinalNumIteration();
-  const Eigen::Matrix4f T = impl_->ndt.getFinalTransformation();
-  for (int r = 0; r < 4; ++r)
-    for (int c = 0; c < 4; ++c) out.T_target_source[4 * r + c] = T(r, c);
+  out.T_target_source = from_pcl_pose(impl_->ndt.getFinalTransformation());
   if (keep_target) impl_->ndt.setInputTarget(impl_->target);
   return out;
 }

@@ -22,7 +22,7 @@ int periods_since_last_frame(double period, double last_period) {
 }  // namespace
 
 Odometry::Odometry(Backend& backend, const OdometryParams& params)
-    : backend_(backend), params_(params), step_(backend, params) {}
+    : params_(params), step_(backend, params) {}
 
 bool Odometry::is_new_keyframe(const Eigen::Isometry3d& T_world_frame) const {
   if (keyframes_.empty()) return true;

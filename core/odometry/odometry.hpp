@@ -48,7 +48,6 @@ class Odometry {
   bool is_new_keyframe(const Eigen::Isometry3d& T_world_frame) const;
   void rebuild_local_map();
 
-  Backend& backend_;
   OdometryParams params_;
   FrameStep step_;
   Trajectory trajectory_;
