@@ -10,7 +10,7 @@ add_library(canyon::core ALIAS canyon_core)
 target_include_directories(canyon_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/canyon>)
-target_link_libraries(canyon_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE liblzf::liblzf)
+target_link_libraries(canyon_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE liblzf::liblzf tsl::robin_map)
 target_compile_definitions(canyon_core PUBLIC CANYON_VERSION="${PROJECT_VERSION}"
                            PRIVATE CANYON_GIT_REVISION="${CANYON_GIT_REVISION}")
 set_target_properties(canyon_core PROPERTIES OUTPUT_NAME canyon_core)
@@ -21,6 +21,7 @@ endif()
 
 # Each concern adds its own sources.
 add_subdirectory(registration)
+add_subdirectory(mapping)
 add_subdirectory(odometry)
 add_subdirectory(io)
 add_subdirectory(eval)

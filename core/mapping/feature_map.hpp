@@ -13,7 +13,9 @@
 //   kCubes: 50 m cubes around the sensor's cube, half-extents (2,2,2) for loam_velodyne's 5x5x5 and
 //           (2,2,1) for A-LOAM's 5x5x3 (x, y, z of the LiDAR frame: z is up); with fov_test (loam_velodyne)
 //           a cube counts only if one of its corners lies within +-60 degrees of the horizontal seen from
-//           the sensor (the law-of-cosines test with a point 10 m up).
+//           the sensor (the law-of-cosines test with a point 10 m up the sensor's z axis). Cubes are never
+//           dropped (loam_velodyne and A-LOAM forget cubes that fall off their 21-cube grid, 500 m away), and
+//           every insertion merges at once (they re-filter a cube only when it is next in the window).
 //   kBox:   F-LOAM: every point within +-box_half of the sensor on each axis; insert() first crops the map to
 //           that box around the pose it is given (points outside are deleted for good).
 #include <Eigen/Geometry>
@@ -50,15 +52,18 @@ class FeatureMap {
 
   // Adds world-frame points of one class. A point falling in an occupied leaf replaces the leaf's point by the
   // mean of the old point and every new point in that leaf (PCL's VoxelGrid over the old and new points);
-  // points in empty leaves are averaged per leaf. kBox: crops to the box around T_world_sensor first.
+  // points in empty leaves are averaged per leaf. kBox: crops to the box around T_world_sensor first (new
+  // points outside it are dropped too, as F-LOAM crops after appending).
   void insert(FeatureClass cls, const std::vector<Vec3f>& world_points, const Eigen::Isometry3d& T_world_sensor);
 
-  // Selects the sub-map around the sensor; searches and window_size() see only it. Cheap: no copy.
+  // Selects the sub-map around the sensor; searches and window_size() see only it. Cheap: no copy. Until the
+  // first call the window is empty.
   void set_window(const Eigen::Isometry3d& T_world_sensor);
 
-  // The k nearest points of `cls` in the window within sqrt(max_squared_distance) of q, nearest first
-  // (ties broken by a fixed order, so the result does not depend on threads or insertion history beyond
-  // the map's content); returns how many were found (<= k). Thread-safe for concurrent calls.
+  // The k nearest points of `cls` in the window closer than sqrt(max_squared_distance) to q (strictly, as
+  // LOAM's "5th neighbour < 1.0 m^2"), nearest first (ties broken by coordinates, so the result does not
+  // depend on threads or insertion history beyond the map's content); returns how many were found (<= k).
+  // max_squared_distance must not exceed radius^2 (std::invalid_argument). Thread-safe for concurrent calls.
   int nearest(FeatureClass cls, Vec3f q, int k, float max_squared_distance, Vec3f* points,
               float* squared_distances) const;
 

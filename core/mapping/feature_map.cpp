@@ -1,0 +1,434 @@
+#include "core/mapping/feature_map.hpp"
+
+#include <tsl/robin_map.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <stdexcept>
+#include <tuple>
+#include <utility>
+
+#include "core/math/voxel_key.hpp"
+
+// Layout. Per class, a leaf (voxel of `leaf` m, keyed as in core/math/voxel_key.hpp) owns one point; the points
+// are stored by coarse cell (m leaves per axis, m*leaf >= radius) in compact arrays that a search scans. A
+// point's cell and cube follow from its coordinates, not from its leaf, so a search and a window test only
+// ever look at coordinates. A leaf's mean lies between its points and so in its own leaf, but for a 0.4 m
+// leaf that straddles a 50 m cube face the mean can cross the face: the cube is stored per point and
+// recomputed whenever the mean moves.
+
+namespace canyon::mapping {
+namespace {
+
+// The 64-bit finaliser of MurmurHash3, as cpu/voxel_map.hpp (core cannot include the CPU backend).
+struct KeyHash {
+  std::size_t operator()(uint64_t k) const {
+    k ^= k >> 33;
+    k *= 0xff51afd7ed558ccdULL;
+    k ^= k >> 33;
+    k *= 0xc4ceb9fe1a85ec53ULL;
+    k ^= k >> 33;
+    return std::size_t(k);
+  }
+};
+template <typename V>
+using KeyMap = tsl::robin_map<uint64_t, V, KeyHash>;
+
+struct Entry {
+  float x, y, z;
+  uint32_t cube;  // kCubes: slot in the cube table; kBox: 0
+};
+
+// A cell's points, kept in the cell hash itself so that a search reaches them in two memory accesses.
+struct Cell {
+  std::vector<Entry> entries;
+  std::vector<uint64_t> leaves;  // the leaf of each entry, to find it again when another entry moves into its slot
+};
+
+struct LeafRef {
+  uint64_t cell;  // cell key
+  uint32_t pos;
+};
+
+// pcl::CropBox's inclusive box of +-box_half around the sensor.
+struct Box {
+  float lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
+  Box() = default;
+  Box(const Eigen::Vector3d& centre, float half) {
+    for (int a = 0; a < 3; ++a) {
+      lo[a] = float(centre[a] - half);
+      hi[a] = float(centre[a] + half);
+    }
+  }
+  bool contains(float x, float y, float z) const {
+    return x >= lo[0] && x <= hi[0] && y >= lo[1] && y <= hi[1] && z >= lo[2] && z <= hi[2];
+  }
+};
+
+int32_t floor_div(int32_t a, int32_t m) { return a / m - (a % m < 0 ? 1 : 0); }
+
+struct ClassMap {
+  float leaf = 0, inv_leaf = 0;
+  int32_t m = 1;  // leaves per cell edge
+  KeyMap<LeafRef> leaves;
+  KeyMap<Cell> cells;
+
+  // Cell coordinates of a leaf coordinate, clamped so that a query far outside the key range still works.
+  VoxelCoord cell_coord(VoxelCoord l) const {
+    const auto c = [&](int32_t v) {
+      return floor_div(std::clamp(v, -kVoxelCoordOffset + 1, kVoxelCoordOffset - 1), m);
+    };
+    return {c(l.x), c(l.y), c(l.z)};
+  }
+  uint64_t cell_key(const Entry& e) const { return voxel_key(cell_coord(voxel_coord({e.x, e.y, e.z}, inv_leaf))); }
+
+  LeafRef place(const Entry& e, uint64_t leaf_key) {
+    const uint64_t key = cell_key(e);
+    Cell& cell = cells[key];
+    cell.entries.push_back(e);
+    cell.leaves.push_back(leaf_key);
+    return {key, uint32_t(cell.entries.size() - 1)};
+  }
+
+  // Removes the entry at `r` from its cell (the caller updates or erases its leaf); the cell's last entry
+  // takes its slot and its leaf is repointed, and an emptied cell is erased.
+  void unplace(LeafRef r) {
+    const auto it = cells.find(r.cell);
+    Cell& cell = it.value();
+    if (r.pos + 1 != cell.entries.size()) {
+      cell.entries[r.pos] = cell.entries.back();
+      cell.leaves[r.pos] = cell.leaves.back();
+      leaves.find(cell.leaves[r.pos]).value() = r;
+    }
+    cell.entries.pop_back();
+    cell.leaves.pop_back();
+    if (cell.entries.empty()) cells.erase(it);
+  }
+
+  // Deletes every point outside `box`.
+  void crop(const Box& box) {
+    for (auto it = cells.begin(); it != cells.end();) {
+      Cell& cell = it.value();
+      std::size_t kept = 0;
+      for (std::size_t i = 0; i < cell.entries.size(); ++i) {
+        const Entry& e = cell.entries[i];
+        if (!box.contains(e.x, e.y, e.z)) {
+          leaves.erase(cell.leaves[i]);
+          continue;
+        }
+        if (kept != i) {
+          cell.entries[kept] = e;
+          cell.leaves[kept] = cell.leaves[i];
+          leaves.find(cell.leaves[kept]).value().pos = uint32_t(kept);
+        }
+        ++kept;
+      }
+      cell.entries.resize(kept);
+      cell.leaves.resize(kept);
+      it = kept == 0 ? cells.erase(it) : std::next(it);
+    }
+  }
+};
+
+// Strict weak order of search results: squared distance, then coordinates. Two map points with equal
+// coordinates are interchangeable in the output, so the result depends only on the window's content.
+bool before(float da, const Vec3f& a, float db, const Vec3f& b) {
+  if (da != db) return da < db;
+  if (a.x != b.x) return a.x < b.x;
+  if (a.y != b.y) return a.y < b.y;
+  return a.z < b.z;
+}
+
+}  // namespace
+
+struct FeatureMap::Impl {
+  FeatureMapParams params;
+  std::array<ClassMap, 2> classes;
+
+  // kCubes: every cube that ever held a point, with its point count per class and whether it is in the window.
+  KeyMap<uint32_t> cube_of;
+  std::vector<VoxelCoord> cube_coord;
+  std::vector<std::array<std::size_t, 2>> cube_count;
+  std::vector<uint8_t> cube_visible;
+
+  // The window. kCubes: the sensor's cube and, for each offset within half_extent, whether that cube passes.
+  bool window_set = false;
+  VoxelCoord window_centre{};
+  std::vector<uint8_t> window_mask;
+  Box window_box;  // kBox
+
+  // floor((p + cube/2) / cube) per axis; in double, as loam_velodyne's (p + 25.0) / 50.0, but with floor where
+  // it truncates and then decrements negatives (which differs only on exact negative cube faces).
+  VoxelCoord cube_coord_of(double x, double y, double z) const {
+    const double half = 0.5 * params.cube;
+    return {int32_t(std::floor((x + half) / params.cube)), int32_t(std::floor((y + half) / params.cube)),
+            int32_t(std::floor((z + half) / params.cube))};
+  }
+
+  bool cube_in_window(VoxelCoord c) const {
+    if (!window_set) return false;
+    const int* h = params.half_extent;
+    const int dx = c.x - window_centre.x, dy = c.y - window_centre.y, dz = c.z - window_centre.z;
+    if (std::abs(dx) > h[0] || std::abs(dy) > h[1] || std::abs(dz) > h[2]) return false;
+    return window_mask[(std::size_t(dx + h[0]) * (2 * h[1] + 1) + (dy + h[1])) * (2 * h[2] + 1) + (dz + h[2])] != 0;
+  }
+
+  // kCubes: the cube slot of a point, created on first use; kBox keeps no cubes.
+  uint32_t cube_slot(const Entry& e) {
+    if (params.window == MapWindow::kBox) return 0;
+    const VoxelCoord c = cube_coord_of(e.x, e.y, e.z);
+    const auto [it, inserted] = cube_of.try_emplace(voxel_key(c), uint32_t(cube_coord.size()));
+    if (inserted) {
+      cube_coord.push_back(c);
+      cube_count.push_back({0, 0});
+      cube_visible.push_back(cube_in_window(c) ? 1 : 0);
+    }
+    return it->second;
+  }
+
+  // Cells near q in order of their distance, each scanned while it can still hold a point that beats the
+  // k-th found so far. The bounds are widened by more than float rounding (in the keys, the cell edges and
+  // the squared distance), so no point that the exact order would pick is skipped.
+  template <typename Visible>
+  int search(const ClassMap& cm, Vec3f q, int k, float max_sq, Vec3f* out, float* out_d2,
+             const Visible& visible) const {
+    // Rounding q +- g keeps the order of reals, so every point within g of q lies in cells lo..hi; g exceeds
+    // sqrt(max_sq) by more than the rounding in the float distance. As g <= radius * 1.0001 and a cell is
+    // at least radius wide, that is at most 4 cells per axis.
+    const float g = std::sqrt(max_sq) * 1.0001f;
+    const VoxelCoord lo = cm.cell_coord(voxel_coord({q.x - g, q.y - g, q.z - g}, cm.inv_leaf));
+    const VoxelCoord hi = cm.cell_coord(voxel_coord({q.x + g, q.y + g, q.z + g}, cm.inv_leaf));
+    const int32_t lo_c[3] = {lo.x, lo.y, lo.z}, n[3] = {hi.x - lo.x + 1, hi.y - lo.y + 1, hi.z - lo.z + 1};
+    const double w = double(cm.m) * cm.leaf, qc[3] = {q.x, q.y, q.z};
+    float gap2[3][4];  // per axis, a lower bound of the squared distance to the points of each cell
+    for (int a = 0; a < 3; ++a) {
+      if (n[a] > 4) return 0;  // not reachable, as said above; it guards the arrays
+      const double slack = 1e-6 * (std::abs(qc[a]) + w + 1.0);
+      for (int i = 0; i < n[a]; ++i) {
+        const double c0 = double(lo_c[a] + i) * w, gap = std::max({0.0, c0 - qc[a], qc[a] - (c0 + w)});
+        const double bound = std::max(0.0, gap - slack);
+        gap2[a][i] = float(bound * bound);
+      }
+    }
+    struct Candidate {
+      float bound;
+      uint64_t key;
+    };
+    Candidate cand[64];
+    int n_cand = 0;
+    for (int i = 0; i < n[0]; ++i)
+      for (int j = 0; j < n[1]; ++j)
+        for (int l = 0; l < n[2]; ++l) {
+          const float bound = gap2[0][i] + gap2[1][j] + gap2[2][l];
+          if (bound > max_sq * 1.00001f) continue;
+          int c = n_cand++;
+          for (; c > 0 && cand[c - 1].bound > bound; --c) cand[c] = cand[c - 1];
+          cand[c] = {bound, voxel_key(VoxelCoord{lo.x + i, lo.y + j, lo.z + l})};
+        }
+
+    int count = 0;
+    for (int c = 0; c < n_cand; ++c) {
+      if (count == k && cand[c].bound > out_d2[k - 1] * 1.00001f) break;
+      const auto it = cm.cells.find(cand[c].key);
+      if (it == cm.cells.end()) continue;
+      for (const Entry& e : it->second.entries) {
+        const float dx = e.x - q.x, dy = e.y - q.y, dz = e.z - q.z;
+        const float d2 = dx * dx + dy * dy + dz * dz;
+        if (!(d2 < max_sq)) continue;
+        const Vec3f p{e.x, e.y, e.z};
+        if (count == k && !before(d2, p, out_d2[k - 1], out[k - 1])) continue;
+        if (!visible(e)) continue;
+        int i = count < k ? count++ : k - 1;
+        for (; i > 0 && before(d2, p, out_d2[i - 1], out[i - 1]); --i) {
+          out_d2[i] = out_d2[i - 1];
+          out[i] = out[i - 1];
+        }
+        out_d2[i] = d2;
+        out[i] = p;
+      }
+    }
+    return count;
+  }
+};
+
+FeatureMap::FeatureMap(const FeatureMapParams& params) : impl_(std::make_unique<Impl>()) {
+  if (!(params.corner_leaf > 0 && params.surface_leaf > 0 && params.radius > 0 && params.cube > 0 &&
+        params.box_half > 0))
+    throw std::invalid_argument("FeatureMap: leaf sizes, radius, cube and box_half must be positive");
+  for (int h : params.half_extent)
+    if (h < 0) throw std::invalid_argument("FeatureMap: half_extent must not be negative");
+  impl_->params = params;
+  const float leaf[2] = {params.corner_leaf, params.surface_leaf};
+  for (int c = 0; c < 2; ++c) {
+    ClassMap& cm = impl_->classes[c];
+    cm.leaf = leaf[c];
+    cm.inv_leaf = 1.0f / leaf[c];  // PCL's VoxelGrid multiplies by the float inverse too
+    cm.m = std::max(1, int(std::ceil(double(params.radius) / double(leaf[c]))));
+  }
+}
+
+FeatureMap::~FeatureMap() = default;
+FeatureMap::FeatureMap(FeatureMap&&) noexcept = default;
+FeatureMap& FeatureMap::operator=(FeatureMap&&) noexcept = default;
+
+void FeatureMap::insert(FeatureClass cls, const std::vector<Vec3f>& world_points,
+                        const Eigen::Isometry3d& T_world_sensor) {
+  Impl& m = *impl_;
+  ClassMap& cm = m.classes[int(cls)];
+  const bool box = m.params.window == MapWindow::kBox;
+  const Box crop_box(T_world_sensor.translation(), m.params.box_half);
+  if (box) {
+    // F-LOAM appends, crops and voxelises; cropping the old points, dropping new points outside the box and
+    // then merging is the same, since a leaf's mean of points inside the box is inside it.
+    cm.crop(crop_box);
+  }
+
+  // New points grouped by leaf, in an order fixed by their values (leaf key, then coordinates), so that the
+  // sums and so the means do not depend on the order of the input. Non-finite and out-of-range points are
+  // dropped, as PCL's VoxelGrid drops non-finite ones.
+  std::vector<std::pair<uint64_t, uint32_t>> order;
+  order.reserve(world_points.size());
+  for (uint32_t i = 0; i < world_points.size(); ++i) {
+    const Vec3f& p = world_points[i];
+    const uint64_t key = voxel_key(p, cm.inv_leaf);
+    if (key == kInvalidVoxelKey) continue;
+    if (box && !crop_box.contains(p.x, p.y, p.z)) continue;
+    order.emplace_back(key, i);
+  }
+  std::sort(order.begin(), order.end(), [&](const auto& a, const auto& b) {
+    if (a.first != b.first) return a.first < b.first;
+    const Vec3f &p = world_points[a.second], &q = world_points[b.second];
+    return std::make_tuple(p.x, p.y, p.z) < std::make_tuple(q.x, q.y, q.z);
+  });
+
+  for (std::size_t begin = 0; begin < order.size();) {
+    const uint64_t leaf = order[begin].first;
+    double sum[3] = {0, 0, 0};
+    std::size_t end = begin;
+    for (; end < order.size() && order[end].first == leaf; ++end) {
+      const Vec3f& p = world_points[order[end].second];
+      sum[0] += p.x;
+      sum[1] += p.y;
+      sum[2] += p.z;
+    }
+    double n = double(end - begin);
+    begin = end;
+
+    const auto it = cm.leaves.find(leaf);
+    if (it != cm.leaves.end()) {
+      // PCL's VoxelGrid over the old and new points: the old point weighs as one point.
+      const LeafRef r = it->second;
+      const Entry& old = cm.cells.find(r.cell)->second.entries[r.pos];
+      sum[0] += old.x;
+      sum[1] += old.y;
+      sum[2] += old.z;
+      n += 1;
+    }
+    Entry e{float(sum[0] / n), float(sum[1] / n), float(sum[2] / n), 0};
+    e.cube = m.cube_slot(e);
+    if (it != cm.leaves.end()) {
+      const LeafRef r = it->second;
+      Entry& old = cm.cells.find(r.cell).value().entries[r.pos];
+      if (!box) --m.cube_count[old.cube][int(cls)];
+      if (r.cell == cm.cell_key(e)) {
+        old = e;
+      } else {
+        cm.unplace(r);
+        cm.leaves.find(leaf).value() = cm.place(e, leaf);
+      }
+    } else {
+      cm.leaves.emplace(leaf, cm.place(e, leaf));
+    }
+    if (!box) ++m.cube_count[e.cube][int(cls)];
+  }
+}
+
+void FeatureMap::set_window(const Eigen::Isometry3d& T_world_sensor) {
+  Impl& m = *impl_;
+  m.window_set = true;
+  const Eigen::Vector3d t = T_world_sensor.translation();
+  if (m.params.window == MapWindow::kBox) {
+    m.window_box = Box(t, m.params.box_half);
+    return;
+  }
+  const int* h = m.params.half_extent;
+  m.window_centre = m.cube_coord_of(t.x(), t.y(), t.z());
+  m.window_mask.assign(std::size_t(2 * h[0] + 1) * (2 * h[1] + 1) * (2 * h[2] + 1), 1);
+  if (m.params.fov_test) {
+    // loam_velodyne's law-of-cosines test against the point 10 m up the sensor's vertical axis: the angle at
+    // the sensor between up and a corner lies in (30, 150) degrees, i.e. the corner is within +-60 degrees of
+    // the sensor's horizontal plane.
+    const Eigen::Vector3d up = T_world_sensor * Eigen::Vector3d(0, 0, 10);
+    const double half = 0.5 * m.params.cube;
+    std::size_t i = 0;
+    for (int dx = -h[0]; dx <= h[0]; ++dx)
+      for (int dy = -h[1]; dy <= h[1]; ++dy)
+        for (int dz = -h[2]; dz <= h[2]; ++dz, ++i) {
+          const Eigen::Vector3d centre = m.params.cube * Eigen::Vector3d(m.window_centre.x + dx,
+                                                                         m.window_centre.y + dy,
+                                                                         m.window_centre.z + dz);
+          bool seen = false;
+          for (int corner = 0; corner < 8 && !seen; ++corner) {
+            const Eigen::Vector3d c =
+                centre + half * Eigen::Vector3d(corner & 1 ? 1 : -1, corner & 2 ? 1 : -1, corner & 4 ? 1 : -1);
+            const double side1 = (c - t).squaredNorm(), side2 = (c - up).squaredNorm();
+            const double check1 = 100.0 + side1 - side2 - 10.0 * std::sqrt(3.0) * std::sqrt(side1);
+            const double check2 = 100.0 + side1 - side2 + 10.0 * std::sqrt(3.0) * std::sqrt(side1);
+            seen = check1 < 0 && check2 > 0;
+          }
+          m.window_mask[i] = seen ? 1 : 0;
+        }
+  }
+  for (std::size_t s = 0; s < m.cube_coord.size(); ++s) m.cube_visible[s] = m.cube_in_window(m.cube_coord[s]);
+}
+
+int FeatureMap::nearest(FeatureClass cls, Vec3f q, int k, float max_squared_distance, Vec3f* points,
+                        float* squared_distances) const {
+  const Impl& m = *impl_;
+  const float r = m.params.radius;
+  // The cells are sized for `radius`: a wider gate would miss points.
+  if (!(max_squared_distance <= r * r))
+    throw std::invalid_argument("FeatureMap::nearest: max_squared_distance exceeds radius^2");
+  if (k <= 0 || !m.window_set || max_squared_distance <= 0) return 0;
+  const ClassMap& cm = m.classes[int(cls)];
+  if (m.params.window == MapWindow::kBox)
+    return m.search(cm, q, k, max_squared_distance, points, squared_distances,
+                    [&](const Entry& e) { return m.window_box.contains(e.x, e.y, e.z); });
+  const uint8_t* visible = m.cube_visible.data();
+  return m.search(cm, q, k, max_squared_distance, points, squared_distances,
+                  [visible](const Entry& e) { return visible[e.cube] != 0; });
+}
+
+std::size_t FeatureMap::window_size(FeatureClass cls) const {
+  const Impl& m = *impl_;
+  std::size_t n = 0;
+  if (m.params.window == MapWindow::kBox) {
+    // No per-box counts: one pass over the points (F-LOAM's map is the box after each insert anyway).
+    if (!m.window_set) return 0;
+    for (const auto& [key, cell] : m.classes[int(cls)].cells)
+      for (const Entry& e : cell.entries) n += m.window_box.contains(e.x, e.y, e.z) ? 1 : 0;
+    return n;
+  }
+  for (std::size_t s = 0; s < m.cube_coord.size(); ++s)
+    if (m.cube_visible[s]) n += m.cube_count[s][int(cls)];
+  return n;
+}
+
+std::size_t FeatureMap::size(FeatureClass cls) const { return impl_->classes[int(cls)].leaves.size(); }
+
+std::vector<Vec3f> FeatureMap::points(FeatureClass cls) const {
+  const ClassMap& cm = impl_->classes[int(cls)];
+  std::vector<std::pair<uint64_t, Vec3f>> keyed;
+  keyed.reserve(cm.leaves.size());
+  for (const auto& [key, cell] : cm.cells)
+    for (std::size_t i = 0; i < cell.entries.size(); ++i)
+      keyed.push_back({cell.leaves[i], {cell.entries[i].x, cell.entries[i].y, cell.entries[i].z}});
+  std::sort(keyed.begin(), keyed.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<Vec3f> out;
+  out.reserve(keyed.size());
+  for (const auto& kp : keyed) out.push_back(kp.second);
+  return out;
+}
+
+}  // namespace canyon::mapping
