@@ -152,6 +152,11 @@ TEST(FeatureMap, TiesAreBrokenByCoordinates) {
   std::vector<Vec3f> queries;
   for (int i = -5; i <= 4; ++i) queries.push_back({0.25f + 0.5f * i, 0.25f, -0.25f});
   expect_matches_brute_force(map, kCorner, lattice, queries, 5, 1.0f);
+  // The gate is strict: of the lattice points around a lattice point, those at exactly 1 m are left out.
+  std::vector<Vec3f> all(40);
+  std::vector<float> all_d2(40);
+  EXPECT_EQ(map.nearest(kCorner, {0, 0, 0}, 40, 1.0f, all.data(), all_d2.data()), 1 + 6 + 12 + 8);
+  expect_matches_brute_force(map, kCorner, lattice, {{0, 0, 0}, {0.5f, -1, 0}}, 40, 1.0f);
   Vec3f p[5];
   float d2[5];
   ASSERT_EQ(map.nearest(kCorner, {0.25f, 0.25f, 0.25f}, 5, 1.0f, p, d2), 5);
@@ -421,21 +426,22 @@ TEST(FeatureMap, NearestIndependentOfThreadCount) {
 }
 
 // Not a check but a measurement: ~200k surface points (ground and walls at a 0.4 m leaf), 5 neighbours within
-// 1 m, queries scattered within 0.2 m of the surfaces, on one thread and on all of OMP_NUM_THREADS.
+// 1 m, queries within 0.2 m of the surfaces, on one thread and on OMP_NUM_THREADS. In random order every cell
+// is a cache miss; in scan order (by range ring, then azimuth, as a sweep's points come) neighbours share cells.
 TEST(FeatureMap, TimingOf200kSurfaceMap) {
   FeatureMapParams params;
   FeatureMap map(params);
   std::mt19937 rng(1);
   std::uniform_real_distribution<float> u(-1, 1);
   std::vector<Vec3f> cloud;
-  for (int i = 0; i < 600000; ++i) {
-    const float x = 75 * u(rng), y = 75 * u(rng);
+  for (int i = 0; i < 400000; ++i) {
+    const float x = 60 * u(rng), y = 60 * u(rng);
     if (i % 4 != 3) cloud.push_back({x, y, 0.05f * u(rng)});
     else cloud.push_back({float(int(x / 15) * 15) + 0.05f * u(rng), y, 5 + 5 * u(rng)});
   }
   const auto t0 = std::chrono::steady_clock::now();
   for (int f = 0; f < 10; ++f)
-    map.insert(kSurface, std::vector<Vec3f>(cloud.begin() + f * 60000, cloud.begin() + (f + 1) * 60000),
+    map.insert(kSurface, std::vector<Vec3f>(cloud.begin() + f * 40000, cloud.begin() + (f + 1) * 40000),
                at(0, 0, 0));
   const auto t1 = std::chrono::steady_clock::now();
   map.set_window(at(0, 0, 0));
@@ -444,7 +450,7 @@ TEST(FeatureMap, TimingOf200kSurfaceMap) {
     const Vec3f& p = cloud[rng() % cloud.size()];
     queries.push_back({p.x + 0.2f * u(rng), p.y + 0.2f * u(rng), p.z + 0.2f * u(rng)});
   }
-  const auto time_queries = [&](int threads) {
+  const auto time_queries = [&](const char* order, int threads) {
     long found = 0;
     const auto s = std::chrono::steady_clock::now();
 #pragma omp parallel for num_threads(threads) reduction(+ : found)
@@ -454,13 +460,21 @@ TEST(FeatureMap, TimingOf200kSurfaceMap) {
       found += map.nearest(kSurface, queries[i], 5, 1.0f, p, d2) == 5;
     }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - s).count();
-    std::printf("  %d thread(s): %.3f us per query, %.2f M queries/s, %.1f%% with 5 neighbours\n", threads,
-                1e6 * seconds / queries.size(), queries.size() / seconds / 1e6, 100.0 * found / queries.size());
+    std::printf("  %s order, %d thread(s): %.3f us per query, %.2f M queries/s, %.1f%% with 5 neighbours\n",
+                order, threads, 1e6 * seconds / queries.size(), queries.size() / seconds / 1e6,
+                100.0 * found / queries.size());
   };
-  std::printf("  map of %zu surface points, 10 inserts of 60k points: %.1f ms each\n", map.size(kSurface),
+  std::printf("  map of %zu surface points, 10 inserts of 40k points: %.1f ms each\n", map.size(kSurface),
               std::chrono::duration<double, std::milli>(t1 - t0).count() / 10);
-  time_queries(1);
-  time_queries(omp_get_max_threads());
+  time_queries("random", 1);
+  time_queries("random", omp_get_max_threads());
+  const auto scan_order = [](const Vec3f& p) {
+    return std::make_pair(int(std::hypot(p.x, p.y) / 0.5f), std::atan2(p.y, p.x));
+  };
+  std::sort(queries.begin(), queries.end(),
+            [&](const Vec3f& a, const Vec3f& b) { return scan_order(a) < scan_order(b); });
+  time_queries("scan", 1);
+  time_queries("scan", omp_get_max_threads());
   EXPECT_GT(map.size(kSurface), 150000u);
 }
 
