@@ -21,6 +21,7 @@ endif()
 
 # Each concern adds its own sources.
 add_subdirectory(registration)
+add_subdirectory(features)
 add_subdirectory(odometry)
 add_subdirectory(io)
 add_subdirectory(eval)

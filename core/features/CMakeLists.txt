@@ -1,0 +1,1 @@
+target_sources(canyon_core PRIVATE scan_lines.cpp)

@@ -1,0 +1,179 @@
+#include "core/features/scan_lines.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/types/error.hpp"
+
+namespace canyon::features {
+namespace {
+
+constexpr int kMaxRingField = 1024;  // a `ring` value at or above this is not a laser index
+constexpr double kPi = M_PI;
+
+bool finite(const Vec3f& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
+
+// A.3: the 3-D or horizontal range inside [min_range, max_range].
+bool in_range(const Vec3f& p, const ScanLineParams& params) {
+  const float planar = p.x * p.x + p.y * p.y;
+  const float r = std::sqrt(params.horizontal_range ? planar : planar + p.z * p.z);
+  return r >= params.min_range && r <= params.max_range;
+}
+
+float elevation_deg(const Vec3f& p) {
+  return float(std::atan(p.z / std::sqrt(p.x * p.x + p.y * p.y)) * 180.0 / kPi);
+}
+
+void check_params(const ScanLineParams& params) {
+  const LidarFan& fan = params.fan;
+  if (fan.rings < 1 || fan.rings > kMaxRingField)
+    throw InputError("lidar fan: " + std::to_string(fan.rings) + " rings (expected 1 to 1024)");
+  if (!(fan.upper_deg > fan.lower_deg))
+    throw InputError("lidar fan: upper elevation " + std::to_string(fan.upper_deg) + " deg is not above the lower " +
+                     std::to_string(fan.lower_deg) + " deg");
+  if (!(params.scan_period > 0.0) || !std::isfinite(params.scan_period))
+    throw InputError("scan lines: scan_period " + std::to_string(params.scan_period) + " s is not positive");
+  if (std::isnan(params.min_range) || std::isnan(params.max_range))
+    throw InputError("scan lines: the range filter bounds must not be NaN");
+}
+
+// A.2: the relative time of each point from its azimuth. The points are visited in input order and only those
+// that got a ring update halfPassed, as in [LV]/[AL] where the ring test `continue`s before the azimuth.
+// Floats with double constants, as the originals compute it.
+class AzimuthClock {
+ public:
+  AzimuthClock(const Vec3f& first, const Vec3f& last) {
+    start_ = -std::atan2(first.y, first.x);
+    end_ = -std::atan2(last.y, last.x) + 2 * float(kPi);
+    if (end_ - start_ > 3 * kPi)
+      end_ -= 2 * kPi;
+    else if (end_ - start_ < kPi)
+      end_ += 2 * kPi;
+  }
+
+  float operator()(const Vec3f& p) {
+    float ori = -std::atan2(p.y, p.x);
+    // The two branches are if/else in the originals: the point that sets halfPassed is not shifted by 2 pi.
+    if (!half_passed_) {
+      if (ori < start_ - kPi / 2)
+        ori += 2 * kPi;
+      else if (ori > start_ + kPi * 3 / 2)
+        ori -= 2 * kPi;
+      if (ori - start_ > kPi) half_passed_ = true;
+    } else {
+      ori += 2 * kPi;
+      if (ori < end_ - kPi * 3 / 2)
+        ori += 2 * kPi;
+      else if (ori > end_ + kPi / 2)
+        ori -= 2 * kPi;
+    }
+    const float s = (ori - start_) / (end_ - start_);
+    return std::clamp(s, 0.0f, 1.0f);
+  }
+
+ private:
+  float start_ = 0.0f, end_ = 0.0f;
+  bool half_passed_ = false;
+};
+
+// A point's own time: s = time / scan_period in [0, 1]. A NaN time counts as the sweep end (s = 1), the
+// time every point gets when there is no clock at all (TimeRule::kNone, F-LOAM).
+float field_time(double time, double scan_period) {
+  if (std::isnan(time)) return 1.0f;
+  return float(std::clamp(time / scan_period, 0.0, 1.0));
+}
+
+}  // namespace
+
+LidarFan lidar_fan(const std::string& sensor) {
+  if (sensor == "hdl32e") return {-30.67f, 10.67f, 32};
+  if (sensor == "vlp16") return {-15.0f, 15.0f, 16};
+  if (sensor == "hdl64e") return {-24.9f, 2.0f, 64};
+  throw InputError("unknown lidar \"" + sensor + "\" (expected hdl32e, vlp16 or hdl64e)");
+}
+
+int ring_for_elevation(float elevation_deg, RingFormula formula, const LidarFan& fan) {
+  const float factor = float(fan.rings - 1) / (fan.upper_deg - fan.lower_deg);
+  float x = (elevation_deg - fan.lower_deg) * factor;
+  if (formula == RingFormula::kLinearRounded) x += 0.5f;
+  // int() truncates toward zero as in the originals, so x in (-1, 0) still gives ring 0: with the truncated
+  // formula ring 0 also takes elevations up to one bin below the lower bound. The range test keeps the
+  // conversion defined (NaN fails it too).
+  if (!(x > -1.0f && x < float(fan.rings))) return -1;
+  return int(x);
+}
+
+ScanLines make_scan_lines(const PointCloud& scan, const ScanLineParams& params) {
+  check_params(params);
+  const bool ring_field = params.use_ring_field && scan.has_ring();
+  const bool time_field = params.use_time_field && scan.has_time();
+  if (ring_field && scan.ring.size() != scan.size())
+    throw InputError("scan: " + std::to_string(scan.ring.size()) + " ring values for " +
+                     std::to_string(scan.size()) + " points");
+  if (time_field && scan.time.size() != scan.size())
+    throw InputError("scan: " + std::to_string(scan.time.size()) + " point times for " +
+                     std::to_string(scan.size()) + " points");
+
+  int rings = params.fan.rings;
+  if (ring_field) {
+    for (const uint16_t r : scan.ring) {
+      if (r >= kMaxRingField)
+        throw InputError("ring field value " + std::to_string(r) + " out of range (at most " +
+                         std::to_string(kMaxRingField - 1) + ")");
+      rings = std::max(rings, int(r) + 1);
+    }
+  }
+
+  // First and last points that pass A.3: the azimuth clock's start and end orientations.
+  const std::size_t n = scan.size();
+  auto valid = [&](std::size_t i) { return finite(scan.points[i]) && in_range(scan.points[i], params); };
+  std::size_t first = 0;
+  while (first < n && !valid(first)) ++first;
+  if (first == n)
+    throw InputError("scan: no point left after the range filter (" + std::to_string(n) + " points in)");
+  std::size_t last = n - 1;
+  while (!valid(last)) --last;
+  const bool azimuth = !time_field && params.time_rule == TimeRule::kAzimuth;
+  AzimuthClock clock(scan.points[first], scan.points[last]);
+
+  // Two passes in input order: the ring of every point (kNoRing when dropped) and the ring sizes, then the
+  // times and a stable scatter by ring. Only the rings are kept in between.
+  constexpr uint16_t kNoRing = 0xFFFF;
+  std::vector<uint16_t> ring_of(n, kNoRing);
+  std::vector<std::size_t> size(std::size_t(rings), 0);
+  for (std::size_t i = first; i <= last; ++i) {
+    const Vec3f& p = scan.points[i];
+    if (!valid(i)) continue;
+    const int r = ring_field ? int(scan.ring[i])
+                             : ring_for_elevation(elevation_deg(p), params.ring_formula, params.fan);
+    if (r < 0) continue;
+    ring_of[i] = uint16_t(r);
+    ++size[std::size_t(r)];
+  }
+  ScanLines lines;
+  lines.begin.resize(std::size_t(rings));
+  lines.end.resize(std::size_t(rings));
+  std::size_t kept = 0;
+  for (std::size_t r = 0; r < size.size(); ++r) {
+    lines.begin[r] = lines.end[r] = kept;  // end is the fill cursor until the scatter is done
+    kept += size[r];
+  }
+  lines.dropped = n - kept;
+  if (kept == 0)
+    throw InputError("scan: no point left after the range filter and the ring assignment (" + std::to_string(n) +
+                     " points in, none within the " + std::to_string(params.fan.rings) + "-ring fan)");
+  lines.points.resize(kept);
+  lines.ring.resize(kept);
+  lines.s.resize(kept);
+  for (std::size_t i = first; i <= last; ++i) {
+    const uint16_t r = ring_of[i];
+    if (r == kNoRing) continue;
+    const std::size_t at = lines.end[r]++;
+    lines.points[at] = scan.points[i];
+    lines.ring[at] = r;
+    lines.s[at] = time_field ? field_time(scan.time[i], params.scan_period) : azimuth ? clock(scan.points[i]) : 1.0f;
+  }
+  return lines;
+}
+
+}  // namespace canyon::features
