@@ -1,1 +1,1 @@
-target_sources(canyon_core PRIVATE scan_lines.cpp)
+target_sources(canyon_core PRIVATE feature_extraction.cpp scan_lines.cpp)
