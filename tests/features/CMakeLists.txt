@@ -1,0 +1,1 @@
+canyon_test(test_feature_extraction test_scan_lines.cpp test_feature_extraction.cpp test_real_features.cpp)
