@@ -21,6 +21,7 @@ endif()
 
 # Each concern adds its own sources.
 add_subdirectory(registration)
+add_subdirectory(search)
 add_subdirectory(features)
 add_subdirectory(mapping)
 add_subdirectory(odometry)

@@ -4,7 +4,6 @@ add_library(canyon_cpu
   covariances.cpp
   downsample.cpp
   group_by_voxel.cpp
-  kdtree.cpp
   linearize.cpp
   voxel_map.cpp
 )

@@ -1,6 +1,6 @@
 #pragma once
 #include "core/backend/backend.hpp"
-#include "cpu/kdtree.hpp"
+#include "core/search/kdtree.hpp"
 
 namespace canyon::cpu {
 

@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "core/backend/backend.hpp"
-#include "cpu/kdtree.hpp"
+#include "core/search/kdtree.hpp"
 #include "cpu/voxel_map.hpp"
 
 namespace canyon::cpu {

@@ -50,7 +50,7 @@ class CudaBackend final : public Backend {
                           const CorrespondenceParams& params) override;
 
   // The exact k nearest neighbours of every point among the cloud's own points, nearest first, ties by
-  // index, as cpu::KdTree::knn lists them: size() * k indices. k is at most 32 here.
+  // index, as KdTree::knn lists them: size() * k indices. k is at most 32 here.
   std::vector<uint32_t> knn(const BackendCloud& cloud, int k);
   VoxelMapContents download_voxel_map(const BackendTarget& target);
 

@@ -14,7 +14,7 @@
 #include "core/registration/euler_chart.hpp"
 #include "cpu/cpu_backend.hpp"
 #include "cpu/cpu_types.hpp"
-#include "cpu/kdtree.hpp"
+#include "core/search/kdtree.hpp"
 #include "tests/cuda/cuda_test_support.hpp"
 
 namespace canyon {
@@ -71,7 +71,7 @@ void expect_same_neighbors(cuda::CudaBackend& gpu, const PointCloud& cloud, cons
                            const std::string& what) {
   const std::vector<uint32_t> got = gpu.knn(on_gpu, k);
   ASSERT_EQ(got.size(), cloud.size() * std::size_t(k));
-  const cpu::KdTree tree(cloud.points);
+  const KdTree tree(cloud.points);
   std::vector<uint32_t> idx(k);
   std::vector<float> dist(k);
   std::size_t mismatches = 0, gpu_right = 0, cpu_right = 0;

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <random>
 
-#include "cpu/kdtree.hpp"
+#include "core/search/kdtree.hpp"
 #include "cuda/grid_search.hpp"
 
 namespace canyon::cuda {
@@ -63,7 +63,7 @@ std::vector<Vec3f> lattice_cloud() {
 
 int compare_with_kdtree(const std::vector<Vec3f>& cloud, float cell, int k, int max_shell, int* settled) {
   const HostGrid grid(cloud, cell);
-  const cpu::KdTree tree(cloud);
+  const KdTree tree(cloud);
   std::vector<uint32_t> idx(k);
   std::vector<float> dist(k);
   int mismatches = 0;
@@ -112,7 +112,7 @@ TEST(GridSearch, CappedNearestMatchesTheKdTree) {
   const std::vector<Vec3f> cloud = random_cloud(rng, 2000, 15.0f);
   const std::vector<Vec3f> queries = random_cloud(rng, 2000, 25.0f);
   const HostGrid grid(cloud, 1.0f);
-  const cpu::KdTree tree(cloud);
+  const KdTree tree(cloud);
   for (float max_distance : {0.3f, 1.0f, 2.5f}) {
     const float max_sq = max_distance * max_distance;
     int found = 0;

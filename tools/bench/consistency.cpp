@@ -8,7 +8,7 @@
 #include "core/eval/statistics.hpp"
 #include "core/io/scan_io.hpp"
 #include "core/types/error.hpp"
-#include "cpu/kdtree.hpp"
+#include "core/search/kdtree.hpp"
 
 namespace canyon::bench {
 namespace {
@@ -18,7 +18,7 @@ std::vector<Vec3f> filtered_points(Backend& backend, const PointCloud& scan, con
 }
 
 double median_nearest_distance(const std::vector<Vec3f>& source, const Eigen::Isometry3d& T_target_source,
-                               const cpu::KdTree& target) {
+                               const KdTree& target) {
   std::vector<double> distances(source.size());
   const Eigen::Matrix3d R = T_target_source.linear();
   const Eigen::Vector3d t = T_target_source.translation();
@@ -50,7 +50,7 @@ ConsistencyScore consistency_score(const Sequence& sequence, const Trajectory& e
     if (target_points.empty() || source_points.empty()) {
       throw InputError(sequence.scans[target_points.empty() ? k : k + 1].string() + ": no point within range");
     }
-    const cpu::KdTree tree(target_points);
+    const KdTree tree(target_points);
     const Eigen::Isometry3d T_k_next = estimate.poses[k].inverse() * estimate.poses[k + 1];
     score.per_pair.push_back(median_nearest_distance(source_points, T_k_next, tree));
     previous = next;

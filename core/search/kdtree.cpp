@@ -1,4 +1,4 @@
-#include "cpu/kdtree.hpp"
+#include "core/search/kdtree.hpp"
 
 #include <cstring>
 #include <limits>
@@ -6,7 +6,7 @@
 
 #include "core/math/distance.hpp"
 
-namespace canyon::cpu {
+namespace canyon {
 namespace {
 
 struct PointsAdaptor {
@@ -116,4 +116,4 @@ bool KdTree::nearest(Vec3f query, float max_squared_distance, uint32_t& index, f
   return result.size() == 1 && squared_distance <= max_squared_distance;
 }
 
-}  // namespace canyon::cpu
+}  // namespace canyon

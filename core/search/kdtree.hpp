@@ -8,7 +8,7 @@
 
 #include "core/math/vec.hpp"
 
-namespace canyon::cpu {
+namespace canyon {
 
 class KdTree {
  public:
@@ -30,4 +30,4 @@ class KdTree {
   std::unique_ptr<Index> index_;
 };
 
-}  // namespace canyon::cpu
+}  // namespace canyon
