@@ -3,6 +3,7 @@
 add_library(canyon_core
   types/point_cloud.cpp
   version.cpp
+  backend/backend.cpp
   backend/backend_names.cpp
   math/se3.cpp
 )

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/math/covariance.hpp"
+#include "core/math/feature_factor.hpp"
 #include "core/math/linear_system.hpp"
 #include "core/math/ndt_factor.hpp"
 #include "core/math/ndt_voxel.hpp"
@@ -88,6 +89,16 @@ struct TargetPart {
   Rigidf T_target_part;
 };
 
+// The feature-wise methods (LOAM family) pair each feature point with a line or a plane of a reference
+// (core/features/feature_matchers.hpp); the search is core's, the loop over points the backend's.
+class FeatureMatcher {
+ public:
+  virtual ~FeatureMatcher() = default;
+  virtual std::size_t size() const = 0;
+  // Feature i's factor with the reference at `pose`; kNone when it has none. Called concurrently.
+  virtual FeatureFactor match(std::size_t i, const SweepPose& pose) const = 0;
+};
+
 class Backend {
  public:
   virtual ~Backend() = default;
@@ -106,6 +117,13 @@ class Backend {
   // H, b and the error of all correspondences of `source` moved by T_target_source.
   virtual LinearSystem6 linearize(const BackendTarget& target, const BackendCloud& source,
                                   const Rigidf& T_target_source, const CorrespondenceParams& params) = 0;
+
+  // Feature-wise methods. The defaults throw BackendError: a backend that runs them overrides both.
+  // factors[i] = matcher.match(i, pose) for every feature.
+  virtual void match_features(const FeatureMatcher& matcher, const SweepPose& pose, std::vector<FeatureFactor>& factors);
+  // H, b and the error of the factors at `pose` (core/math/feature_factor.hpp).
+  virtual LinearSystem6 linearize_features(const std::vector<FeatureFactor>& factors, const SweepPose& pose,
+                                           const FeatureCost& cost);
 };
 
 }  // namespace canyon
