@@ -1,1 +1,1 @@
-target_sources(canyon_core PRIVATE feature_extraction.cpp scan_lines.cpp)
+target_sources(canyon_core PRIVATE feature_extraction.cpp feature_matchers.cpp scan_lines.cpp)

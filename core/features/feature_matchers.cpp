@@ -1,0 +1,174 @@
+#include "core/features/feature_matchers.hpp"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+
+#include "core/math/distance.hpp"
+#include "core/math/sym3_eigen.hpp"
+
+namespace canyon::features {
+namespace {
+
+constexpr int kMaxNeighbors = 16;
+
+FeatureFactor no_factor(const FeatureCloud& q, std::size_t i) {
+  return FeatureFactor{q.points[i], q.s[i], FeatureFactorKind::kNone, {0, 0, 0}, {0, 0, 0}};
+}
+
+// The ring of reference point k as the originals compare it: int(intensity), the integer part.
+int ring_of(const FeatureCloud& c, std::size_t k) { return int(c.ring[k]); }
+
+// Where the forward walk from the nearest point stops (NOTE C.1).
+std::size_t forward_bound(const ScanMatchParams& p, std::size_t queries, std::size_t reference) {
+  return p.fixed_forward_bound ? reference : std::min(queries, reference);
+}
+
+}  // namespace
+
+ScanReference::ScanReference(FeatureCloud cloud)
+    : cloud_(std::make_unique<FeatureCloud>(std::move(cloud))),
+      tree_(cloud_->empty() ? nullptr : std::make_unique<KdTree>(cloud_->points)) {}
+
+ScanEdgeMatcher::ScanEdgeMatcher(const FeatureCloud& queries, const ScanReference& reference,
+                                 const ScanMatchParams& params)
+    : queries_(queries), reference_(reference), params_(params) {}
+
+FeatureFactor ScanEdgeMatcher::match(std::size_t i, const SweepPose& pose) const {
+  FeatureFactor f = no_factor(queries_, i);
+  if (reference_.size() == 0) return f;
+  const Vec3f q = apply(interpolate_pose(pose, f.s), f.point);
+  uint32_t j;
+  float dj;
+  if (!reference_.tree().nearest(q, params_.max_squared_distance, j, dj)) return f;
+  const FeatureCloud& ref = reference_.cloud();
+  const int scan = ring_of(ref, j);
+  float best = params_.max_squared_distance;
+  std::size_t l = ref.size();
+  const std::size_t bound = forward_bound(params_, queries_.size(), ref.size());
+  for (std::size_t k = std::size_t(j) + 1; k < bound; ++k) {
+    if (ring_of(ref, k) > scan + params_.ring_window) break;
+    const float d = squared_distance(ref.points[k], q);
+    if (ring_of(ref, k) > scan && d < best) best = d, l = k;
+  }
+  for (std::size_t k = j; k-- > 0;) {
+    if (ring_of(ref, k) < scan - params_.ring_window) break;
+    const float d = squared_distance(ref.points[k], q);
+    if (ring_of(ref, k) < scan && d < best) best = d, l = k;
+  }
+  if (l == ref.size()) return f;
+  f.kind = FeatureFactorKind::kLine;
+  f.a = ref.points[j];
+  f.b = ref.points[l];
+  return f;
+}
+
+ScanPlaneMatcher::ScanPlaneMatcher(const FeatureCloud& queries, const ScanReference& reference,
+                                   const ScanMatchParams& params)
+    : queries_(queries), reference_(reference), params_(params) {}
+
+FeatureFactor ScanPlaneMatcher::match(std::size_t i, const SweepPose& pose) const {
+  FeatureFactor f = no_factor(queries_, i);
+  if (reference_.size() == 0) return f;
+  const Vec3f q = apply(interpolate_pose(pose, f.s), f.point);
+  uint32_t j;
+  float dj;
+  if (!reference_.tree().nearest(q, params_.max_squared_distance, j, dj)) return f;
+  const FeatureCloud& ref = reference_.cloud();
+  const int scan = ring_of(ref, j);
+  float best_l = params_.max_squared_distance, best_m = params_.max_squared_distance;
+  std::size_t l = ref.size(), m = ref.size();
+  const std::size_t bound = forward_bound(params_, queries_.size(), ref.size());
+  for (std::size_t k = std::size_t(j) + 1; k < bound; ++k) {
+    const int ring = ring_of(ref, k);
+    if (ring > scan + params_.ring_window) break;
+    const float d = squared_distance(ref.points[k], q);
+    if (ring <= scan && d < best_l) {
+      best_l = d, l = k;
+    } else if (ring > scan && d < best_m) {
+      best_m = d, m = k;
+    }
+  }
+  for (std::size_t k = j; k-- > 0;) {
+    const int ring = ring_of(ref, k);
+    if (ring < scan - params_.ring_window) break;
+    const float d = squared_distance(ref.points[k], q);
+    if (ring >= scan && d < best_l) {
+      best_l = d, l = k;
+    } else if (ring < scan && d < best_m) {
+      best_m = d, m = k;
+    }
+  }
+  if (l == ref.size() || m == ref.size()) return f;
+  const Vec3f a = ref.points[j];
+  Vec3f n = cross(ref.points[l] - a, ref.points[m] - a);
+  const float len = std::sqrt(squared_norm(n));
+  if (!(len > 0.0f)) return f;
+  n = (1.0f / len) * n;
+  f.kind = FeatureFactorKind::kPlane;
+  f.a = n;
+  f.b = Vec3f{-dot(n, a), 0, 0};
+  return f;
+}
+
+bool fit_map_line(const Vec3f* points, int n, const MapMatchParams& params, Vec3f& a, Vec3f& b) {
+  Vec3d c{0, 0, 0};
+  for (int k = 0; k < n; ++k) c = c + cast_v3<double>(points[k]);
+  c = (1.0 / n) * c;
+  Sym3d C{0, 0, 0, 0, 0, 0};
+  for (int k = 0; k < n; ++k) {
+    const Vec3d d = cast_v3<double>(points[k]) - c;
+    C = C + Sym3d{d.x * d.x, d.x * d.y, d.x * d.z, d.y * d.y, d.y * d.z, d.z * d.z};
+  }
+  double w[3];
+  Mat3<double> V;
+  eigen_sym3(C, w, V);
+  if (!(w[2] > params.edge_ratio * w[1])) return false;
+  const Vec3d u{V.m[2], V.m[5], V.m[8]};
+  a = cast_v3<float>(c + double(params.line_half_length) * u);
+  b = cast_v3<float>(c - double(params.line_half_length) * u);
+  return true;
+}
+
+bool fit_map_plane(const Vec3f* points, int n, const MapMatchParams& params, Vec3f& normal, float& d) {
+  Eigen::Matrix<double, Eigen::Dynamic, 3> A(n, 3);
+  for (int k = 0; k < n; ++k) A.row(k) << points[k].x, points[k].y, points[k].z;
+  const Eigen::Vector3d x = A.colPivHouseholderQr().solve(-Eigen::VectorXd::Ones(n));
+  const double len = x.norm();
+  if (!(len > 0.0) || !std::isfinite(len)) return false;
+  const Eigen::Vector3d unit = x / len;
+  const double offset = 1.0 / len;
+  for (int k = 0; k < n; ++k) {
+    if (std::fabs(unit.dot(A.row(k).transpose()) + offset) > params.plane_gate) return false;
+  }
+  normal = Vec3f{float(unit.x()), float(unit.y()), float(unit.z())};
+  d = float(offset);
+  return true;
+}
+
+MapMatcher::MapMatcher(const std::vector<Vec3f>& queries, const mapping::FeatureMap& map, mapping::FeatureClass cls,
+                       const MapMatchParams& params)
+    : queries_(queries), map_(map), cls_(cls), params_(params) {
+  params_.neighbors = std::clamp(params_.neighbors, 3, kMaxNeighbors);
+}
+
+FeatureFactor MapMatcher::match(std::size_t i, const SweepPose& pose) const {
+  FeatureFactor f{queries_[i], 1.0f, FeatureFactorKind::kNone, {0, 0, 0}, {0, 0, 0}};
+  const Vec3f q = apply(pose.T, f.point);
+  Vec3f neighbors[kMaxNeighbors];
+  float d2[kMaxNeighbors];
+  const int k = params_.neighbors;
+  if (map_.nearest(cls_, q, k, params_.max_squared_distance, neighbors, d2) < k) return f;
+  if (cls_ == mapping::FeatureClass::kCorner) {
+    if (fit_map_line(neighbors, k, params_, f.a, f.b)) f.kind = FeatureFactorKind::kLine;
+  } else {
+    float d;
+    if (fit_map_plane(neighbors, k, params_, f.a, d)) {
+      f.kind = FeatureFactorKind::kPlane;
+      f.b = Vec3f{d, 0, 0};
+    }
+  }
+  return f;
+}
+
+}  // namespace canyon::features

@@ -1,0 +1,97 @@
+#include "core/registration/feature_solver.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+
+#include "core/types/error.hpp"
+
+namespace canyon {
+namespace {
+
+constexpr double kDegPerRad = 180.0 / M_PI;
+
+std::size_t count_factors(const std::vector<FeatureFactor>& factors) {
+  std::size_t n = 0;
+  for (const auto& f : factors) n += f.kind != FeatureFactorKind::kNone;
+  return n;
+}
+
+// loam_velodyne's degeneracy handling: the projection onto the eigenvectors of H whose eigenvalues reach
+// the threshold (its matP = V^-1 V2 with the weak rows of V zeroed).
+Matrix6d strong_directions(const Matrix6d& H, double threshold) {
+  const Eigen::SelfAdjointEigenSolver<Matrix6d> eig(H);
+  Matrix6d P = Matrix6d::Zero();
+  for (int k = 0; k < 6; ++k) {
+    if (eig.eigenvalues()(k) >= threshold) P += eig.eigenvectors().col(k) * eig.eigenvectors().col(k).transpose();
+  }
+  return P;
+}
+
+}  // namespace
+
+SweepPose sweep_pose(const Eigen::Isometry3d& T) {
+  const Eigen::AngleAxisd aa(T.rotation());
+  const Eigen::Vector3d w = aa.angle() * aa.axis();
+  return SweepPose{to_rigidf(T), Vec3f{float(w.x()), float(w.y()), float(w.z())}};
+}
+
+RegistrationResult align_features(Backend& backend, const std::vector<const FeatureMatcher*>& matchers,
+                                  const Eigen::Isometry3d& guess, const FeatureSolverParams& params) {
+  RegistrationResult result;
+  result.T_target_source = guess;
+  Eigen::Isometry3d T = guess;
+  std::vector<std::vector<FeatureFactor>> factors(matchers.size());
+  Matrix6d projection = Matrix6d::Identity();
+  LinearSystem6 system;
+  clear(system);
+  const int reassociate = params.reassociate_every > 0 ? params.reassociate_every : 1;
+  result.stop = "iteration cap";
+  for (int iteration = 0; iteration < params.max_iterations; ++iteration) {
+    const SweepPose pose = sweep_pose(T);
+    if (iteration % reassociate == 0) {
+      std::size_t found = 0;
+      for (std::size_t m = 0; m < matchers.size(); ++m) {
+        backend.match_features(*matchers[m], pose, factors[m]);
+        found += count_factors(factors[m]);
+      }
+      if (found < params.min_correspondences) {
+        result.stop = std::to_string(found) + " correspondences (fewer than " +
+                      std::to_string(params.min_correspondences) + ")";
+        break;
+      }
+    }
+    FeatureCost cost = params.cost;
+    if (iteration < params.weights_from_iteration) cost.weighting = FeatureWeighting::kNone;
+    clear(system);
+    for (const auto& f : factors) add_to(system, backend.linearize_features(f, pose, cost));
+    if (!is_finite(system)) throw InputError("feature registration produced a non-finite system");
+    if (system.inliers < 6) {
+      result.stop = "fewer than 6 weighted correspondences";
+      break;
+    }
+    const Matrix6d H = to_matrix(system);
+    if (iteration == 0 && params.degeneracy_threshold > 0) projection = strong_directions(H, params.degeneracy_threshold);
+    const Vector6d dx = params.step_scale * (projection * H.ldlt().solve(-to_vector(system)));
+    if (!dx.allFinite()) {
+      result.stop = "singular system";
+      break;
+    }
+    T = orthonormalized(T * se3_exp(dx));
+    result.iterations = iteration + 1;
+    result.T_target_source = T;
+    if (dx.head<3>().norm() * kDegPerRad < params.rotation_epsilon_deg &&
+        dx.tail<3>().norm() < params.translation_epsilon) {
+      result.converged = true;
+      result.stop = "converged";
+      break;
+    }
+  }
+  if (result.stop == "iteration cap" && params.rotation_epsilon_deg <= 0 && params.translation_epsilon <= 0) {
+    result.converged = true;  // a fixed schedule (A-LOAM's, F-LOAM's Ceres loops) ran to its end
+    result.stop = "schedule done";
+  }
+  set_system(result, system);
+  return result;
+}
+
+}  // namespace canyon
