@@ -153,7 +153,9 @@ int main(int argc, char** argv) {
   try {
     for (const std::string& m : methods) find_method(m);
     if (methods.empty()) {
-      for (const Method& m : registered_methods()) methods.push_back(m.name);
+      for (const Method& m : registered_methods()) {
+        if (is_point_wise(m)) methods.push_back(m.name);
+      }
     }
     const std::vector<ScanPair> pairs = make_pairs(pair_count);
     cpu::CpuBackend backend(threads);

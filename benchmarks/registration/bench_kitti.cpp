@@ -72,6 +72,7 @@ int run(int argc, char** argv) {
 
   std::vector<Configuration> configurations;
   for (const Method& m : registered_methods()) {
+    if (!is_point_wise(m)) continue;  // the frame step registers whole scans
     if (!only.empty() && std::find(only.begin(), only.end(), m.name) == only.end()) continue;
     for (int threads : {1, 2}) {
       Configuration c;

@@ -40,6 +40,7 @@ int main(int argc, char** argv) {
               "map", "total", "iters", "vs ref cm", "deg");
   std::vector<std::string> only(argv + std::min(argc, 3), argv + argc);
   for (const Method& m : registered_methods()) {
+    if (!is_point_wise(m)) continue;  // the frame step registers whole scans
     if (!only.empty() && std::find(only.begin(), only.end(), m.name) == only.end()) continue;
     for (int threads : {1, 2}) {
       cpu::CpuBackend backend(threads);

@@ -90,7 +90,7 @@ class Extractor {
     picked_.assign(n, 0);
     label_.assign(n, kNone);
     // Usable span [S, E]: the curvature window of every point in it stays inside the ring, so A-LOAM's windows
-    // over the concatenated cloud (curvature_over_cloud) and loam_velodyne's per-ring windows agree here.
+    // over the concatenated cloud of all rings and loam_velodyne's per-ring windows give the same values here.
     const std::size_t S = kWindow, E = n - kWindow - 1;
     for (std::size_t i = S; i <= E; ++i) curv_[i] = curvature_at(q_, i);
     const std::size_t masked = p_.reject_occluded || p_.reject_parallel ? reject_unreliable(n) : 0;

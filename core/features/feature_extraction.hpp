@@ -2,7 +2,7 @@
 // LOAM-family feature extraction (shared/docs/loam-family.md, section B): per-ring curvature (B.1),
 // occlusion and parallel-beam rejection (B.3), sub-regions with quotas and neighbour suppression (B.2),
 // less-flat downsampling (B.4), and F-LOAM's edge/surface split (B.6). One extractor; each variant is a
-// parameter set (core/features/feature_params.hpp).
+// parameter set (core/odometry/feature_variant.cpp).
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -29,7 +29,6 @@ struct ExtractionParams {
   float suppression_gap_sq = 0.05f;   // ...walking while consecutive points are within this (m^2)
   bool reject_occluded = true;        // B.3 test 1
   bool reject_parallel = true;        // B.3 test 2
-  bool curvature_over_cloud = false;  // A-LOAM: windows run over the concatenated rings (usable [b+5, e-6])
   // NOTE B.2: A-LOAM and LeGO-LOAM break out of the flat loop before masking the 4th flat point's
   // neighbours; loam_velodyne masks all of them. true = the A-LOAM behaviour.
   bool flat_break_before_mask = false;

@@ -1,9 +1,12 @@
 target_sources(canyon_core PRIVATE
   accuracy.cpp
   deskew.cpp
+  feature_odometry.cpp
+  feature_variant.cpp
   frame_step.cpp
   odometry.cpp
   params.cpp
+  point_odometry.cpp
   register_scans.cpp
   run_accuracy.cpp
   run_outputs.cpp

@@ -38,6 +38,9 @@ RegistrationParams registration_params(const OdometryParams& params) {
 FrameStep::FrameStep(Backend& backend, const OdometryParams& params)
     : backend_(backend), params_(params), method_(find_method(params.method)) {
   validate(params_);
+  if (!is_point_wise(method_)) {
+    throw InputError(method_.name + " is feature-wise: it runs through FeatureOdometry, not the frame step");
+  }
   registration_ = registration_params(params_);
   target_params_ = TargetParams{method_.target, params_.voxel_resolution, params_.ndt.voxels};
 }

@@ -1,120 +1,18 @@
 #include "core/odometry/odometry.hpp"
 
-#include <algorithm>
-#include <cmath>
-
-#include "core/math/se3.hpp"
-#include "core/odometry/deskew.hpp"
+#include "core/odometry/feature_odometry.hpp"
+#include "core/odometry/point_odometry.hpp"
+#include "core/registration/methods.hpp"
 
 namespace canyon {
-namespace {
 
-// Beyond this many periods without a frame, extrapolating the last motion says nothing more.
-constexpr int kMaxExtrapolatedPeriods = 10;
-
-// Whole periods from the last frame to this one: more than 1 when scans were skipped or dropped, so that
-// the constant-velocity guess covers each. Stamps a little off the period round to 1.
-int periods_since_last_frame(double period, double last_period) {
-  if (!(period > 0.0)) return 1;
-  return int(std::lround(std::clamp(period / last_period, 1.0, double(kMaxExtrapolatedPeriods))));
-}
-
-}  // namespace
-
-Odometry::Odometry(Backend& backend, const OdometryParams& params)
-    : params_(params), step_(backend, params) {}
-
-bool Odometry::is_new_keyframe(const Eigen::Isometry3d& T_world_frame) const {
-  if (keyframes_.empty()) return true;
-  const Eigen::Isometry3d delta = keyframes_.back().T_world_keyframe.inverse() * T_world_frame;
-  return translation_norm(delta) >= params_.keyframes.translation ||
-         rotation_angle(delta) * 180.0 / M_PI >= params_.keyframes.rotation_deg;
-}
-
-void Odometry::rebuild_local_map() {
-  T_world_target_ = keyframes_.back().T_world_keyframe;
-  std::vector<TargetPart> parts;
-  for (const auto& kf : keyframes_) {
-    parts.push_back({kf.cloud.get(), to_rigidf(T_world_target_.inverse() * kf.T_world_keyframe)});
-  }
-  target_ = step_.target(parts);
-}
-
-FrameResult Odometry::add_frame(const PointCloud& scan, double stamp) {
-  check_consistent(scan, "scan");
-  Stopwatch total;
-  FrameResult r;
-  r.index = trajectory_.size();
-  r.stamp = stamp;
-  const bool first = trajectory_.empty();
-  const double period = first ? last_period_ : stamp - trajectory_.stamps.back();
-  const bool deskewing = params_.deskew && scan.has_time() && !first;
-
-  // preprocess, features, optimize: the frame step, against the previous frame or the local map.
-  const int steps = first ? 1 : periods_since_last_frame(period, last_period_);
-  Eigen::Isometry3d prediction = Eigen::Isometry3d::Identity();
-  if (!first) {
-    prediction = trajectory_.poses.back();
-    for (int k = 0; k < steps; ++k) prediction = prediction * velocity_;
-  }
-  Stopwatch deskew_time;
-  const PointCloud undistorted = deskewing ? deskew(scan, velocity_, last_period_) : PointCloud();
-  const double deskew_ms = deskew_time.lap();
-  FrameOutcome frame = step_.run(deskewing ? undistorted : scan, first ? nullptr : target_.get(),
-                                 T_world_target_.inverse() * prediction);
-  r.raw_points = frame.raw_points;
-  r.points = frame.points;
-  r.times = frame.times;
-  r.times.preprocess += deskew_ms;
-  // The motion is committed only once the frame is through, so a scan that throws leaves the odometry as it was.
-  Eigen::Isometry3d T_world_frame = Eigen::Isometry3d::Identity();
-  Eigen::Isometry3d velocity = velocity_;
-  double motion_period = last_period_;
-  if (!first) {
-    r.registration = frame.registration;
-    T_world_frame = T_world_target_ * r.registration.T_target_source;
-    if (!T_world_frame.matrix().allFinite()) {
-      // One diverged registration must not end a run: the frame keeps the constant-velocity guess.
-      T_world_frame = prediction;
-      r.registration.T_target_source = T_world_target_.inverse() * prediction;
-      r.registration.converged = false;
-      r.registration.stop = "non-finite pose, kept the prediction";
-    }
-    velocity = trajectory_.poses.back().inverse() * T_world_frame;
-    if (steps > 1) velocity = se3_exp(se3_log(velocity) / double(steps));
-    if (period > 0.0) motion_period = period / steps;
-  }
-  r.T_world_frame = T_world_frame;
-
-  // map and mapping
-  Stopwatch stage;
-  std::unique_ptr<BackendCloud> cloud = std::move(frame.cloud);
-  if (deskewing) {
-    // The scan was undistorted with the previous frame's motion; before it becomes a target, undistort it
-    // again with its own, just estimated. Otherwise each target carries the last estimate's error and the
-    // next registration inherits it, which diverges on a turning drive.
-    cloud = step_.run(deskew(scan, velocity, motion_period), nullptr, Eigen::Isometry3d::Identity()).cloud;
-  }
-  velocity_ = velocity;
-  last_period_ = motion_period;
-  if (params_.scan_to_model) {
-    r.times.map = stage.lap();
-    if (is_new_keyframe(T_world_frame)) {
-      keyframes_.push_back({std::move(cloud), T_world_frame});
-      while (int(keyframes_.size()) > params_.keyframes.window) keyframes_.pop_front();
-      rebuild_local_map();
-      r.keyframe = true;
-    }
-    r.times.mapping = stage.lap();
+Odometry::Odometry(Backend& backend, const OdometryParams& params) : params_(params) {
+  validate(params_);
+  if (find_method(params_.method).family == MethodFamily::kFeatureWise) {
+    pipeline_ = std::make_unique<FeatureOdometry>(backend, params_);
   } else {
-    target_ = step_.target(*cloud);
-    T_world_target_ = T_world_frame;
-    r.times.map = stage.lap();
-    r.keyframe = true;
+    pipeline_ = std::make_unique<PointOdometry>(backend, params_);
   }
-  r.times.total = total.lap();
-  trajectory_.push_back(stamp, T_world_frame);
-  return r;
 }
 
 }  // namespace canyon

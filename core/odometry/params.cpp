@@ -93,13 +93,15 @@ json to_json(const OdometryParams& p) {
       {"scan_to_model", p.scan_to_model},
       {"keyframes", {{"translation", p.keyframes.translation}, {"rotation_deg", p.keyframes.rotation_deg},
                      {"window", p.keyframes.window}}},
+      {"loam", {{"fixed", p.loam.fixed}, {"lidar", p.loam.lidar}, {"startup_frames", p.loam.startup_frames},
+                {"floam_map_resolution", p.loam.floam_map_resolution}}},
   };
 }
 
 void update_from_json(OdometryParams& p, const json& j, const std::string& source) {
   reject_unknown(j, {"method", "downsample", "covariance", "voxel_resolution", "neighbor_voxels",
                      "max_correspondence_distance", "huber_delta", "solver", "ndt", "deskew", "scan_to_model",
-                     "keyframes"},
+                     "keyframes", "loam"},
                  source, "");
   read(j, "method", p.method, source, "");
   if (j.contains("downsample")) {
@@ -156,6 +158,14 @@ void update_from_json(OdometryParams& p, const json& j, const std::string& sourc
     read(k, "rotation_deg", p.keyframes.rotation_deg, source, "keyframes.");
     read(k, "window", p.keyframes.window, source, "keyframes.");
   }
+  if (j.contains("loam")) {
+    const json& l = j["loam"];
+    reject_unknown(l, {"fixed", "lidar", "startup_frames", "floam_map_resolution"}, source, "loam.");
+    read(l, "fixed", p.loam.fixed, source, "loam.");
+    read(l, "lidar", p.loam.lidar, source, "loam.");
+    read(l, "startup_frames", p.loam.startup_frames, source, "loam.");
+    read(l, "floam_map_resolution", p.loam.floam_map_resolution, source, "loam.");
+  }
 }
 
 void update_from_file(OdometryParams& params, const std::filesystem::path& path) {
@@ -189,6 +199,10 @@ void validate(const OdometryParams& p) {
   if (p.solver.max_iterations < 1) fail("solver.max_iterations must be >= 1");
   if (p.keyframes.window < 1) fail("keyframes.window must be >= 1");
   if (p.ndt.search != "default") parse_ndt_search(p.ndt.search);
+  if (p.loam.lidar != "hdl32e" && p.loam.lidar != "vlp16" && p.loam.lidar != "hdl64e")
+    fail("loam.lidar must be hdl32e, vlp16 or hdl64e, got '" + p.loam.lidar + "'");
+  if (p.loam.startup_frames < 0) fail("loam.startup_frames must be >= 0");
+  if (!(p.loam.floam_map_resolution > 0.0f)) fail("loam.floam_map_resolution must be > 0");
   if (!(p.ndt.solver.outlier_ratio > 0.0 && p.ndt.solver.outlier_ratio < 1.0)) fail("ndt.outlier_ratio must be in (0, 1)");
   if (!(p.ndt.solver.step_size > 0.0)) fail("ndt.step_size must be > 0");
   if (!(p.ndt.solver.transformation_epsilon > 0.0)) fail("ndt.transformation_epsilon must be > 0");

@@ -24,6 +24,15 @@ struct NdtParams {
   NdtVoxelParams voxels;
 };
 
+// The feature-wise methods (loam, aloam, floam): each runs its original's HDL-32E defaults
+// (core/odometry/feature_variant.cpp); these keys choose among the documented departures.
+struct LoamParams {
+  bool fixed = false;              // correct the originals' quirks (the NOTEs of shared/docs/loam-family.md)
+  std::string lidar = "hdl32e";    // the fan a ring formula assumes when a scan has no ring field
+  int startup_frames = 0;          // scans ignored at the start (loam_velodyne's systemDelay is 20)
+  float floam_map_resolution = 0.4f;  // F-LOAM's map_resolution: edge leaf, twice it the surface leaf
+};
+
 struct OdometryParams {
   std::string method = "gicp";
   DownsampleParams downsample{0.25f, 0.5f, 120.0f};
@@ -37,6 +46,7 @@ struct OdometryParams {
   bool deskew = false;         // undistort each scan from its per-point times, constant velocity
   bool scan_to_model = false;  // register to a local map of keyframes instead of the previous scan
   KeyframeParams keyframes;
+  LoamParams loam;
 };
 
 nlohmann::json to_json(const OdometryParams& params);

@@ -1,6 +1,8 @@
 #include "core/odometry/register_scans.hpp"
 
+#include "core/odometry/feature_odometry.hpp"
 #include "core/odometry/frame_step.hpp"
+#include "core/registration/methods.hpp"
 #include "core/types/error.hpp"
 
 namespace canyon {
@@ -20,6 +22,18 @@ auto about(const std::string& name, Step step) {
 RegistrationResult register_scans(Backend& backend, const PointCloud& target, const PointCloud& source,
                                   const Eigen::Isometry3d& initial_guess, const OdometryParams& params,
                                   const std::string& target_name, const std::string& source_name) {
+  if (!is_point_wise(find_method(params.method))) {
+    // A feature-wise method registers a pair as its odometry does two frames: scan-to-scan, then mapping
+    // against the map of the first.
+    validate(params);
+    FeatureOdometry odometry(backend, params);
+    odometry.set_initial_motion(initial_guess);
+    about(target_name, [&] { return odometry.add_frame(target, 0.0); });
+    const FrameResult second = about(source_name, [&] { return odometry.add_frame(source, 0.1); });
+    RegistrationResult result = second.registration;
+    result.T_target_source = second.T_world_frame;
+    return result;
+  }
   const FrameStep step(backend, params);
   const FrameOutcome t = about(target_name, [&] { return step.run(target, nullptr, Eigen::Isometry3d::Identity()); });
   const auto target_structure = step.target(*t.cloud);

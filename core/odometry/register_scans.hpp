@@ -1,6 +1,6 @@
 #pragma once
-// One registration of two raw scans with the same frame step as the odometry pipeline: what
-// `canyon register` and the pairwise tests run.
+// One registration of two raw scans with the same frame step as the odometry pipeline (a feature-wise
+// method: its odometry over the two frames): what `canyon register` and the pairwise tests run.
 #include <string>
 
 #include "core/backend/backend.hpp"

@@ -24,7 +24,8 @@ const std::filesystem::path& created(const std::filesystem::path& dir) {
 std::string frames_csv_header() {
   std::string h = "frame,stamp,raw_points,points";
   for (const char* s : kStageNames) h += std::string(",") + s + "_ms";
-  return h + ",iterations,inliers,error,converged,min_eig_rotation,min_eig_translation,keyframe,stop\n";
+  return h + ",iterations,inliers,error,converged,min_eig_rotation,min_eig_translation,keyframe,stop" +
+         ",sharp,less_sharp,flat,less_flat,odometry_stop\n";
 }
 
 // CSV's quoting (RFC 4180) for a cell that holds a comma or a quote, such as some stop reasons.
@@ -46,7 +47,10 @@ std::string frames_csv_row(const FrameResult& r) {
   const RegistrationResult& g = r.registration;
   std::snprintf(buf, sizeof buf, ",%d,%zu,%.9g,%d,%.9g,%.9g,%d,", g.iterations, g.inliers, g.error, g.converged ? 1 : 0,
                 g.min_eigenvalue_rotation, g.min_eigenvalue_translation, r.keyframe ? 1 : 0);
-  return row + buf + (g.stop.empty() ? "-" : csv_cell(g.stop)) + "\n";
+  row += buf + (g.stop.empty() ? "-" : csv_cell(g.stop));
+  const FeatureCounts& f = r.features;
+  std::snprintf(buf, sizeof buf, ",%zu,%zu,%zu,%zu,", f.sharp, f.less_sharp, f.flat, f.less_flat);
+  return row + buf + (r.odometry_stop.empty() ? "-" : csv_cell(r.odometry_stop)) + "\n";
 }
 
 }  // namespace

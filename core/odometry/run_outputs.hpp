@@ -1,6 +1,7 @@
 #pragma once
 // The files an odometry run leaves for the user's other tools: poses_kitti.txt and poses_tum.txt
-// (T_world_frame), frames.csv (one row per frame: stage times, iterations, inliers, degeneracy signals)
+// (T_world_frame), frames.csv (one row per frame: stage times, iterations, inliers, degeneracy signals,
+// and for the feature-wise methods the feature counts and why scan-to-scan odometry stopped)
 // and summary.json (parameters, canyon's version and git revision, timing statistics, accuracy, the
 // scans skipped).
 #include <cstdio>

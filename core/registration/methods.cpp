@@ -31,6 +31,18 @@ const std::vector<Method>& registered_methods() {
        "ndt.search: kdtree, direct26, direct7, direct1)",
        false, TargetKind::kNdtVoxelMap, FactorKind::kNdt, SolverKind::kNdtNewton, NdtSearch::kDirect7,
        {"voxel_resolution", "ndt"}, all},
+      {"loam", "LOAM", "LOAM (Zhang and Singh 2014) as laboshinl/loam_velodyne runs it: occluded and parallel points "
+       "rejected, scan-to-scan odometry with the LOAM weights and deskew, mapping every 2nd frame on 50 m cubes",
+       false, TargetKind::kKdTree, FactorKind::kPointToPoint, SolverKind::kGaussNewton, NdtSearch::kDirect7,
+       {"loam"}, {"cpu"}, MethodFamily::kFeatureWise},
+      {"aloam", "A-LOAM", "A-LOAM (HKUST): no point rejection, no deskew, Huber 0.1 in odometry and mapping, "
+       "5x5x3 cube sub-map every frame",
+       false, TargetKind::kKdTree, FactorKind::kPointToPoint, SolverKind::kGaussNewton, NdtSearch::kDirect7,
+       {"loam"}, {"cpu"}, MethodFamily::kFeatureWise},
+      {"floam", "F-LOAM", "F-LOAM (Wang et al. 2021): edges and surfaces matched straight to a +-100 m map from a "
+       "constant-velocity prediction, no scan-to-scan stage",
+       false, TargetKind::kKdTree, FactorKind::kPointToPoint, SolverKind::kGaussNewton, NdtSearch::kDirect7,
+       {"loam"}, {"cpu"}, MethodFamily::kFeatureWise},
   };
   return methods;
 }
@@ -41,6 +53,8 @@ const Method& find_method(const std::string& name) {
   }
   throw InputError("unknown method '" + name + "' (known: " + method_list() + ")");
 }
+
+bool is_point_wise(const Method& method) { return method.family == MethodFamily::kPointWise; }
 
 std::vector<std::string> method_names() {
   std::vector<std::string> out;

@@ -11,6 +11,10 @@
 
 namespace canyon {
 
+// Point-wise methods register whole (downsampled) scans through the frame step; feature-wise methods
+// (the LOAM family) extract edges and planes from the scan lines and run core/odometry/feature_odometry.
+enum class MethodFamily { kPointWise, kFeatureWise };
+
 struct Method {
   std::string name;
   std::string paper_row;  // the row of Huang et al.'s Table 1 it reproduces
@@ -22,11 +26,13 @@ struct Method {
   NdtSearch ndt_search;                 // NDT methods: the neighbour search unless ndt.search says otherwise
   std::vector<std::string> parameters;  // the config keys it reads beyond downsample, deskew and keyframes
   std::vector<std::string> backends;    // the backends that run it (core/backend/backend_names.hpp)
+  MethodFamily family = MethodFamily::kPointWise;
 };
 
 const std::vector<Method>& registered_methods();
 // Throws InputError listing the known names.
 const Method& find_method(const std::string& name);
+bool is_point_wise(const Method& method);
 std::vector<std::string> method_names();
 bool runs_on(const Method& method, const std::string& backend);
 // "icp, gicp, ..." for help texts and error messages.

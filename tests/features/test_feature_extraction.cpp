@@ -207,14 +207,6 @@ TEST(Extraction, QuotasPerRegionAndNeighbourSuppression) {
   picks.insert(flat.begin(), flat.end());
   ASSERT_EQ(picks.size(), less_sharp.size() + flat.size());
   for (auto it = picks.begin(); std::next(it) != picks.end(); ++it) EXPECT_GT(*std::next(it) - *it, 5u) << *it;
-
-  // A-LOAM's curvature over the concatenated cloud: windows inside [b+5, e-6] never leave the ring, so the
-  // setting changes nothing.
-  ExtractionParams over_cloud = p;
-  over_cloud.curvature_over_cloud = true;
-  const FeatureSet g = extract_features(lines, over_cloud);
-  EXPECT_EQ(indices(lines, g.less_sharp), less_sharp);
-  EXPECT_EQ(indices(lines, g.flat), flat);
 }
 
 TEST(Extraction, SuppressionWalkStopsAtTheFirstLongGap) {

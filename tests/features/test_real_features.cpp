@@ -138,7 +138,6 @@ TEST(RealFeatures, Hdl32eScanWithAloamAndFloamParameters) {
   ExtractionParams al;
   al.split = RegionSplit::kAloam;
   al.reject_occluded = al.reject_parallel = false;
-  al.curvature_over_cloud = true;
   al.flat_break_before_mask = true;
   ExtractionReport report;
   FeatureSet f = extract_features(lines, al, &report);

@@ -89,7 +89,7 @@ TEST_P(KittiConsistency, WithinPeerMedian) {
 std::vector<std::pair<std::string, std::string>> cases() {
   std::vector<std::pair<std::string, std::string>> out;
   for (const Method& m : registered_methods()) {
-    if (m.factor == FactorKind::kPointToPoint) continue;
+    if (!is_point_wise(m) || m.factor == FactorKind::kPointToPoint) continue;
     for (const auto& b : test::test_backends()) {
       if (runs_on(m, b)) out.emplace_back(m.name, b);
     }

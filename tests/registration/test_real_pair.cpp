@@ -86,7 +86,7 @@ TEST_P(RealPairRegistration, PlyCopyAlignsTheSame) {
 std::vector<Case> cases() {
   std::vector<Case> out;
   for (const Method& m : registered_methods()) {
-    if (m.factor == FactorKind::kPointToPoint) continue;
+    if (!is_point_wise(m) || m.factor == FactorKind::kPointToPoint) continue;
     for (const std::string& b : test::test_backends()) {
       if (runs_on(m, b)) out.push_back({m.name, b});
     }

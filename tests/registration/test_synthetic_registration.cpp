@@ -121,6 +121,7 @@ TEST(NdtBadInput, NoUsableVoxelLeavesTheGuessWithAReason) {
 std::vector<Case> cases() {
   std::vector<Case> out;
   for (const Method& m : registered_methods()) {
+    if (!is_point_wise(m)) continue;  // pair registration of whole scans: the feature-wise methods need rings
     const Tolerance t = tolerance(m);
     for (const std::string& b : test::test_backends()) {
       if (!runs_on(m, b)) continue;

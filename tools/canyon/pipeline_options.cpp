@@ -80,7 +80,11 @@ OdometryParams resolve_params(const PipelineOptions& o) {
 }
 
 std::unique_ptr<Backend> make_backend(const PipelineOptions& o) {
-  return canyon::make_backend(parse_backend_kind(o.backend), o.threads);
+  BackendKind kind = parse_backend_kind(o.backend);
+  // auto means the fastest backend that runs the method: a method the CUDA backend lacks takes the CPU.
+  const std::string method = resolve_params(o).method;
+  if (kind == BackendKind::kAuto && !runs_on(find_method(method), "cuda")) kind = BackendKind::kCpu;
+  return canyon::make_backend(kind, o.threads);
 }
 
 }  // namespace canyon::cli

@@ -1,0 +1,30 @@
+#pragma once
+// What the odometry reports for one frame: its pose, the registration that gave it, stage times and, for
+// the feature-wise methods, the features and the scan-to-scan stage.
+#include <string>
+
+#include "core/odometry/stage_times.hpp"
+#include "core/registration/result.hpp"
+
+namespace canyon {
+
+struct FeatureCounts {
+  std::size_t sharp = 0, less_sharp = 0, flat = 0, less_flat = 0;
+};
+
+struct FrameResult {
+  std::size_t index = 0;  // frames added before this one; run_sequence sets the scan's index in the sequence
+  double stamp = 0.0;
+  Eigen::Isometry3d T_world_frame = Eigen::Isometry3d::Identity();
+  // Of this frame to its target (empty for the first frame); the feature-wise methods report their
+  // scan-to-map registration here, or the scan-to-scan one on frames without mapping.
+  RegistrationResult registration;
+  StageTimes times;
+  std::size_t raw_points = 0;
+  std::size_t points = 0;  // after range filter and downsampling
+  bool keyframe = false;   // the frame went into the local map
+  FeatureCounts features;  // feature-wise methods
+  std::string odometry_stop;  // feature-wise methods: why scan-to-scan odometry stopped, or was skipped
+};
+
+}  // namespace canyon

@@ -1,0 +1,41 @@
+#pragma once
+// The point-wise methods' odometry (icp, gicp, vgicp, ndt, ndt-omp). One scan goes: deskew (optional) ->
+// the frame step (downsample, covariances, registration against the previous frame or the local map from
+// a constant-velocity guess) -> T_world_frame.
+#include <deque>
+#include <memory>
+
+#include "core/backend/backend.hpp"
+#include "core/odometry/frame_step.hpp"
+#include "core/odometry/odometry_pipeline.hpp"
+
+namespace canyon {
+
+class PointOdometry final : public OdometryPipeline {
+ public:
+  PointOdometry(Backend& backend, const OdometryParams& params);
+  FrameResult add_frame(const PointCloud& scan, double stamp) override;
+  const Trajectory& trajectory() const override { return trajectory_; }
+
+ private:
+  struct Keyframe {
+    std::unique_ptr<BackendCloud> cloud;
+    Eigen::Isometry3d T_world_keyframe;
+  };
+
+  bool is_new_keyframe(const Eigen::Isometry3d& T_world_frame) const;
+  void rebuild_local_map();
+
+  OdometryParams params_;
+  FrameStep step_;
+  Trajectory trajectory_;
+  Eigen::Isometry3d velocity_ = Eigen::Isometry3d::Identity();  // T_prev_cur of the last frame, per period
+  double last_period_ = 0.1;                                    // seconds
+
+  // Scan-to-scan: the previous frame's target. Scan-to-model: the local map, in the newest keyframe's frame.
+  std::unique_ptr<BackendTarget> target_;
+  Eigen::Isometry3d T_world_target_ = Eigen::Isometry3d::Identity();
+  std::deque<Keyframe> keyframes_;
+};
+
+}  // namespace canyon
