@@ -112,6 +112,7 @@ FeatureFactor ScanPlaneMatcher::match(std::size_t i, const SweepPose& pose) cons
 }
 
 bool fit_map_line(const Vec3f* points, int n, const MapMatchParams& params, Vec3f& a, Vec3f& b) {
+  if (n < 2) return false;
   Vec3d c{0, 0, 0};
   for (int k = 0; k < n; ++k) c = c + cast_v3<double>(points[k]);
   c = (1.0 / n) * c;
@@ -131,9 +132,13 @@ bool fit_map_line(const Vec3f* points, int n, const MapMatchParams& params, Vec3
 }
 
 bool fit_map_plane(const Vec3f* points, int n, const MapMatchParams& params, Vec3f& normal, float& d) {
-  Eigen::Matrix<double, Eigen::Dynamic, 3> A(n, 3);
+  if (n < 3 || n > kMaxNeighbors) return false;
+  // At most kMaxNeighbors rows: the matrix stays on the stack.
+  Eigen::Matrix<double, Eigen::Dynamic, 3, 0, kMaxNeighbors, 3> A(n, 3);
   for (int k = 0; k < n; ++k) A.row(k) << points[k].x, points[k].y, points[k].z;
-  const Eigen::Vector3d x = A.colPivHouseholderQr().solve(-Eigen::VectorXd::Ones(n));
+  const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxNeighbors, 1> minus_ones =
+      -Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxNeighbors, 1>::Ones(n);
+  const Eigen::Vector3d x = A.colPivHouseholderQr().solve(minus_ones);
   const double len = x.norm();
   if (!(len > 0.0) || !std::isfinite(len)) return false;
   const Eigen::Vector3d unit = x / len;

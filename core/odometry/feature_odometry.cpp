@@ -180,14 +180,19 @@ FrameResult FeatureOdometry::add_frame(const PointCloud& scan, double stamp) {
     move_to_end(f.less_sharp, odometry.T_start_end);
     move_to_end(f.less_flat, odometry.T_start_end);
   }
-  last_corners_ = std::make_unique<features::ScanReference>(f.less_sharp);
-  last_surfaces_ = std::make_unique<features::ScanReference>(f.less_flat);
+  if (variant_.scan_to_scan) {
+    last_corners_ = std::make_unique<features::ScanReference>(f.less_sharp);
+    last_surfaces_ = std::make_unique<features::ScanReference>(f.less_flat);
+  }
   reference_at_end_ = variant_.deskew && !first;
   r.times.optimize = stage.lap();
 
   // mapping: scan-to-map from the guess, then the frame's features into the map.
   Eigen::Isometry3d tracked = guess;
-  if (frames_ % std::size_t(variant_.mapping_every) == 0) {
+  // The first frame starts the map; then mapping takes every mapping_every-th odometry frame (loam_velodyne
+  // hands its mapping the 2nd, 4th, ... frames after the first).
+  const std::size_t every = std::size_t(variant_.mapping_every);
+  if (first || frames_ % every == every - 1) {
     const FeatureCloud& c = variant_.stack_less ? f.less_sharp : f.sharp;
     const FeatureCloud& s = variant_.stack_less ? f.less_flat : f.flat;
     const std::vector<Vec3f> corners = voxel_centroids(backend_, c.points, variant_.stack_corner_leaf);

@@ -12,7 +12,7 @@ FeatureVariant loam_velodyne(const LoamParams& p) {
   v.lines.ring_formula = features::RingFormula::kLinearRounded;
   v.lines.min_range = 0.01f;
   v.extraction.split = features::RegionSplit::kLoam;
-  v.deskew = true;
+  v.deskew = p.deskew;
   v.scan_match.fixed_forward_bound = p.fixed;
   v.odometry.max_iterations = 25;
   v.odometry.reassociate_every = 5;

@@ -32,7 +32,7 @@ struct FeatureVariant {
   mapping::FeatureMapParams map;
   float stack_corner_leaf = 0.2f, stack_surface_leaf = 0.4f;  // the scan's map-bound points
   bool stack_less = true;  // the less-sharp / less-flat clouds go to the map (false: sharp / flat)
-  int mapping_every = 1;   // loam_velodyne maps every 2nd frame
+  int mapping_every = 1;   // loam_velodyne maps every 2nd frame after the first
   features::MapMatchParams map_match;
   FeatureSolverParams mapping;
   // F-LOAM: the outer (association) loops start at this count after the first frame and drop by one

@@ -94,6 +94,7 @@ json to_json(const OdometryParams& p) {
       {"keyframes", {{"translation", p.keyframes.translation}, {"rotation_deg", p.keyframes.rotation_deg},
                      {"window", p.keyframes.window}}},
       {"loam", {{"fixed", p.loam.fixed}, {"lidar", p.loam.lidar}, {"startup_frames", p.loam.startup_frames},
+                {"deskew", p.loam.deskew},
                 {"floam_map_resolution", p.loam.floam_map_resolution}}},
   };
 }
@@ -160,7 +161,8 @@ void update_from_json(OdometryParams& p, const json& j, const std::string& sourc
   }
   if (j.contains("loam")) {
     const json& l = j["loam"];
-    reject_unknown(l, {"fixed", "lidar", "startup_frames", "floam_map_resolution"}, source, "loam.");
+    reject_unknown(l, {"fixed", "lidar", "startup_frames", "deskew", "floam_map_resolution"}, source, "loam.");
+    read(l, "deskew", p.loam.deskew, source, "loam.");
     read(l, "fixed", p.loam.fixed, source, "loam.");
     read(l, "lidar", p.loam.lidar, source, "loam.");
     read(l, "startup_frames", p.loam.startup_frames, source, "loam.");

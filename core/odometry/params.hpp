@@ -30,6 +30,9 @@ struct LoamParams {
   bool fixed = false;              // correct the originals' quirks (the NOTEs of shared/docs/loam-family.md)
   std::string lidar = "hdl32e";    // the fan a ring formula assumes when a scan has no ring field
   int startup_frames = 0;          // scans ignored at the start (loam_velodyne's systemDelay is 20)
+  // loam: move each point by the sweep's motion interpolated to its time. It assumes consecutive sweeps
+  // (the motion between frames is the motion over a sweep); false treats every scan as rigid.
+  bool deskew = true;
   float floam_map_resolution = 0.4f;  // F-LOAM's map_resolution: edge leaf, twice it the surface leaf
 };
 

@@ -24,9 +24,12 @@ RegistrationResult register_scans(Backend& backend, const PointCloud& target, co
                                   const std::string& target_name, const std::string& source_name) {
   if (!is_point_wise(find_method(params.method))) {
     // A feature-wise method registers a pair as its odometry does two frames: scan-to-scan, then mapping
-    // against the map of the first.
-    validate(params);
-    FeatureOdometry odometry(backend, params);
+    // against the map of the first. Two scans need not be consecutive sweeps, so no sweep motion is
+    // assumed: both are taken as rigid.
+    OdometryParams rigid = params;
+    rigid.loam.deskew = false;
+    validate(rigid);
+    FeatureOdometry odometry(backend, rigid);
     odometry.set_initial_motion(initial_guess);
     about(target_name, [&] { return odometry.add_frame(target, 0.0); });
     const FrameResult second = about(source_name, [&] { return odometry.add_frame(source, 0.1); });

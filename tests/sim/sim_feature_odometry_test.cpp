@@ -59,19 +59,23 @@ struct Rpe {
   double translation_rmse = 0, rotation_rmse_deg = 0;
 };
 
-// RPE over consecutive frames (evo's delta 1 frame), translation in m and rotation in degrees.
+// The drive starts at 6.8 m/s while the odometry starts from rest: loam's damped scan-to-scan steps
+// (5% of a Gauss-Newton step, 25 iterations) need a few frames to catch up, as loam_velodyne's do.
+constexpr std::size_t kStartUp = 3;
+
+// RPE over consecutive frames after the start-up (evo's delta 1 frame), in m and degrees.
 Rpe rpe(const Trajectory& estimate) {
   Rpe out;
   const std::size_t n = estimate.size();
-  for (std::size_t k = 0; k + 1 < n; ++k) {
+  for (std::size_t k = kStartUp; k + 1 < n; ++k) {
     const Eigen::Isometry3d truth = drive()[k].record.pose.inverse() * drive()[k + 1].record.pose;
     const Eigen::Isometry3d est = estimate.poses[k].inverse() * estimate.poses[k + 1];
     const Eigen::Isometry3d e = truth.inverse() * est;
     out.translation_rmse += e.translation().squaredNorm();
     out.rotation_rmse_deg += std::pow(rotation_angle(e) * kDeg, 2);
   }
-  out.translation_rmse = std::sqrt(out.translation_rmse / double(n - 1));
-  out.rotation_rmse_deg = std::sqrt(out.rotation_rmse_deg / double(n - 1));
+  out.translation_rmse = std::sqrt(out.translation_rmse / double(n - 1 - kStartUp));
+  out.rotation_rmse_deg = std::sqrt(out.rotation_rmse_deg / double(n - 1 - kStartUp));
   return out;
 }
 
@@ -87,8 +91,8 @@ TEST(FeatureOdometry, TracksASimulatedCanyonDriveNearGicp) {
     for (const auto& f : r.frames) sharp += f.features.sharp, flat += f.features.flat;
     std::printf("%-5s: RPE %.4f m, %.4f deg per frame; %zu sharp, %zu flat a frame\n", method.c_str(),
                 e.translation_rmse, e.rotation_rmse_deg, sharp / n, flat / n);
-    EXPECT_LT(e.translation_rmse, 0.10) << method;
-    EXPECT_LT(e.rotation_rmse_deg, 0.5) << method;
+    EXPECT_LT(e.translation_rmse, 0.05) << method;
+    EXPECT_LT(e.rotation_rmse_deg, 0.2) << method;
     for (const auto& f : r.frames) EXPECT_TRUE(f.T_world_frame.matrix().allFinite()) << method;
   }
 }
@@ -99,6 +103,54 @@ TEST(FeatureOdometry, PosesAreBitIdenticalForOneTwoAndThreeThreads) {
     for (std::size_t i = 0; i < a.size(); ++i) {
       EXPECT_TRUE(a.poses[i].matrix() == b.poses[i].matrix()) << method << " frame " << i << " 1 vs 2 threads";
       EXPECT_TRUE(a.poses[i].matrix() == c.poses[i].matrix()) << method << " frame " << i << " 1 vs 3 threads";
+    }
+  }
+}
+
+// Scans a stage cannot use skip that stage with a reason and keep the prediction: never a NaN pose, never
+// an exception that would end the run.
+TEST(FeatureOdometry, UnusableScansKeepThePredictionWithAReason) {
+  PointCloud empty;
+  PointCloud tiny;
+  for (int i = 0; i < 10; ++i) tiny.points.push_back(Vec3f{5.0f + float(i), 1.0f, 0.5f});
+  PointCloud not_finite = drive()[3].cloud;
+  for (auto& p : not_finite.points) p.x = std::nanf("");
+  PointCloud bad_rings = drive()[3].cloud;
+  bad_rings.ring.assign(bad_rings.size(), uint16_t(5000));
+  PointCloud flat;  // one ground plane seen by every ring: planes only, no edges, yaw and x, y unobservable
+  for (int ring = 0; ring < 16; ++ring) {
+    for (int k = 0; k < 1800; ++k) {
+      const float az = float(k) * 0.2f * float(M_PI) / 180.0f, range = 4.0f + float(ring);
+      flat.points.push_back(Vec3f{range * std::cos(az), range * std::sin(az), -1.8f});
+    }
+  }
+  const std::vector<std::pair<const char*, const PointCloud*>> bad = {
+      {"empty", &empty}, {"10 points", &tiny}, {"NaN", &not_finite}, {"ring 5000", &bad_rings}, {"one plane", &flat}};
+  for (const std::string& method : feature_methods()) {
+    for (const auto& [what, scan] : bad) {
+      cpu::CpuBackend backend(2);
+      OdometryParams params;
+      params.method = method;
+      params.loam.fixed = true;  // the ring field counts (faithful mode derives rings from the elevation)
+      Odometry odometry(backend, params);
+      for (std::size_t k = 0; k < 3; ++k) odometry.add_frame(drive()[k].cloud, 0.1 * double(k));
+      const FrameResult r = odometry.add_frame(*scan, 0.3);
+      EXPECT_TRUE(r.T_world_frame.matrix().allFinite()) << method << " " << what;
+      const std::string reasons = r.odometry_stop + " | " + r.registration.stop;
+      std::printf("%-5s %-9s: %s\n", method.c_str(), what, reasons.c_str());
+      if (std::string(what) != "one plane") {
+        const bool explained = reasons.find("no features") != std::string::npos ||
+                               reasons.find("correspondences (fewer than") != std::string::npos;
+        EXPECT_TRUE(explained) << method << " " << what << ": " << reasons;
+        // The prediction: about the last frame's motion once more (loam's carries its sweep correction).
+        const Trajectory& t = odometry.trajectory();
+        const Eigen::Vector3d now = (t.poses[2].inverse() * t.poses[3]).translation();
+        const Eigen::Vector3d before = (t.poses[1].inverse() * t.poses[2]).translation();
+        EXPECT_LT((now - before).norm(), 0.5) << method << " " << what;
+      }
+      // And the run goes on.
+      const FrameResult next = odometry.add_frame(drive()[4].cloud, 0.4);
+      EXPECT_TRUE(next.T_world_frame.matrix().allFinite()) << method << " " << what;
     }
   }
 }
