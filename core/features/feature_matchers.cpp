@@ -133,18 +133,25 @@ bool fit_map_line(const Vec3f* points, int n, const MapMatchParams& params, Vec3
 
 bool fit_map_plane(const Vec3f* points, int n, const MapMatchParams& params, Vec3f& normal, float& d) {
   if (n < 3 || n > kMaxNeighbors) return false;
-  // At most kMaxNeighbors rows: the matrix stays on the stack.
-  Eigen::Matrix<double, Eigen::Dynamic, 3, 0, kMaxNeighbors, 3> A(n, 3);
-  for (int k = 0; k < n; ++k) A.row(k) << points[k].x, points[k].y, points[k].z;
-  const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxNeighbors, 1> minus_ones =
-      -Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxNeighbors, 1>::Ones(n);
-  const Eigen::Vector3d x = A.colPivHouseholderQr().solve(minus_ones);
+  // The least-squares solution of A x = -1 (rows: the neighbours) from its normal equations in double:
+  // the originals' column-pivoting QR gives the same x, the 3x3 solve costs a tenth of it.
+  Eigen::Matrix3d AtA = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d Atb = Eigen::Vector3d::Zero();
+  for (int k = 0; k < n; ++k) {
+    const Eigen::Vector3d q(points[k].x, points[k].y, points[k].z);
+    AtA += q * q.transpose();
+    Atb -= q;
+  }
+  const Eigen::LDLT<Eigen::Matrix3d> ldlt(AtA);
+  if (ldlt.info() != Eigen::Success || !(ldlt.vectorD().minCoeff() > 0.0)) return false;
+  const Eigen::Vector3d x = ldlt.solve(Atb);
   const double len = x.norm();
   if (!(len > 0.0) || !std::isfinite(len)) return false;
   const Eigen::Vector3d unit = x / len;
   const double offset = 1.0 / len;
   for (int k = 0; k < n; ++k) {
-    if (std::fabs(unit.dot(A.row(k).transpose()) + offset) > params.plane_gate) return false;
+    const Eigen::Vector3d q(points[k].x, points[k].y, points[k].z);
+    if (std::fabs(unit.dot(q) + offset) > params.plane_gate) return false;
   }
   normal = Vec3f{float(unit.x()), float(unit.y()), float(unit.z())};
   d = float(offset);
