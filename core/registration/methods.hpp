@@ -19,6 +19,8 @@ struct Method {
   std::string name;
   std::string paper_row;  // the row of Huang et al.'s Table 1 it reproduces
   std::string description;
+  // needs_covariances, target, factor, solver and ndt_search describe a point-wise method's frame step;
+  // a feature-wise entry leaves them at false / kKdTree / kPointToPoint / kGaussNewton / kDirect7 unread.
   bool needs_covariances;  // the `features` stage estimates per-point covariances
   TargetKind target;
   FactorKind factor;
