@@ -112,7 +112,8 @@ class Extractor {
   bool blocked(std::size_t i) const { return picked_[i] || rejected_[i]; }
 
   // B.3 as loam_velodyne's setScanBuffersFor: i runs over [5, n-6) so that the far-side mask i+1..i+6 stays
-  // in the ring. Test 2 is skipped only after the first (near point next) occlusion branch.
+  // in the ring. Test 2 is skipped after the first (near point next) occlusion branch, and after the other
+  // one too unless parallel_after_far_mask (lio-mapping's PrepareRing).
   std::size_t reject_unreliable(std::size_t n) {
     for (std::size_t i = kWindow; i < n - kWindow - 1; ++i) {
       const Vec3f &prev = q_[i - 1], &cur = q_[i], &next = q_[i + 1];
@@ -126,6 +127,7 @@ class Extractor {
           }
         } else if (std::sqrt(squared_gap(cur, (d1 / d2) * next)) / d1 < 0.1f) {
           std::fill_n(&rejected_[i + 1], kWindow + 1, uint8_t(1));
+          if (!p_.parallel_after_far_mask) continue;
         }
       }
       const float dis = squared_norm(cur);

@@ -29,6 +29,9 @@ struct ExtractionParams {
   float suppression_gap_sq = 0.05f;   // ...walking while consecutive points are within this (m^2)
   bool reject_occluded = true;        // B.3 test 1
   bool reject_parallel = true;        // B.3 test 2
+  // B.3: loam_velodyne still runs test 2 after an occlusion that masks the far side ahead (i+1..i+6);
+  // lio-mapping skips it there as after the other branch.
+  bool parallel_after_far_mask = true;
   // NOTE B.2: A-LOAM and LeGO-LOAM break out of the flat loop before masking the 4th flat point's
   // neighbours; loam_velodyne masks all of them. true = the A-LOAM behaviour.
   bool flat_break_before_mask = false;

@@ -76,6 +76,26 @@ class AzimuthClock {
   bool half_passed_ = false;
 };
 
+// lio-mapping's PointToRing: a = 2 pi - atan2(y, x) wrapped into [0, 2 pi), s = (a - a_first) / 2 pi, also
+// wrapped. It assumes a full turn per sweep and no start/end orientation.
+class FullTurnClock {
+ public:
+  explicit FullTurnClock(const Vec3f& first) : start_(azimuth(first)) {}
+  float operator()(const Vec3f& p) const {
+    float rel = azimuth(p) - start_;
+    if (rel < 0.0f) rel += 2 * kPi;
+    return std::clamp(float(rel / (2 * kPi)), 0.0f, 1.0f);
+  }
+
+ private:
+  static float azimuth(const Vec3f& p) {
+    float a = 2 * kPi - std::atan2(p.y, p.x);
+    if (a >= 2 * kPi) a -= 2 * kPi;
+    return a;
+  }
+  float start_;
+};
+
 // A point's own time: s = time / scan_period in [0, 1]. A NaN time counts as the sweep end (s = 1), the
 // time every point gets when there is no clock at all (TimeRule::kNone, F-LOAM).
 float field_time(double time, double scan_period) {
@@ -134,7 +154,9 @@ ScanLines make_scan_lines(const PointCloud& scan, const ScanLineParams& params) 
   std::size_t last = n - 1;
   while (!valid(last)) --last;
   const bool azimuth = !time_field && params.time_rule == TimeRule::kAzimuth;
+  const bool full_turn = !time_field && params.time_rule == TimeRule::kFullTurn;
   AzimuthClock clock(scan.points[first], scan.points[last]);
+  const FullTurnClock turn(scan.points[first]);
 
   // Two passes in input order: the ring of every point (kNoRing when dropped) and the ring sizes, then the
   // times and a stable scatter by ring. Only the rings are kept in between.
@@ -171,7 +193,10 @@ ScanLines make_scan_lines(const PointCloud& scan, const ScanLineParams& params) 
     const std::size_t at = lines.end[r]++;
     lines.points[at] = scan.points[i];
     lines.ring[at] = r;
-    lines.s[at] = time_field ? field_time(scan.time[i], params.scan_period) : azimuth ? clock(scan.points[i]) : 1.0f;
+    lines.s[at] = time_field ? field_time(scan.time[i], params.scan_period)
+                  : azimuth  ? clock(scan.points[i])
+                  : full_turn ? turn(scan.points[i])
+                             : 1.0f;
   }
   return lines;
 }

@@ -22,8 +22,9 @@ enum class RingFormula {
 
 // How the relative time is derived when the scan has no `time` field (A.2).
 enum class TimeRule {
-  kAzimuth,  // loam_velodyne / A-LOAM / LeGO-LOAM: start/end orientation with the halfPassed flag
-  kNone      // F-LOAM: no point times (s = 1 for every point, "at the sweep end")
+  kAzimuth,     // loam_velodyne / A-LOAM / LeGO-LOAM: start/end orientation with the halfPassed flag
+  kFullTurn,    // lio-mapping: the azimuth turned since the first point, over a full turn (A.2 item 4)
+  kNone         // F-LOAM: no point times (s = 1 for every point, "at the sweep end")
 };
 
 // The nominal elevation fan a ring formula assumes (loam_velodyne's MultiScanMapper presets).

@@ -94,6 +94,35 @@ FeatureVariant floam(const LoamParams& p) {
   return v;
 }
 
+// hyye/lio-mapping's LiDAR front end (no IMU exists in these drives): rounded rings, the full-turn clock,
+// no range filter, 8 sub-regions, B.3 as its PrepareRing (test 2 skipped after either occlusion branch).
+void lio_front_end(FeatureVariant& v) {
+  v.lines.ring_formula = features::RingFormula::kLinearRounded;
+  v.lines.time_rule = features::TimeRule::kFullTurn;
+  v.lines.min_range = 0.0f;
+  v.extraction = features::ExtractionParams{};
+  v.extraction.regions = 8;
+  v.extraction.split = features::RegionSplit::kLoam;
+  v.extraction.parallel_after_far_mask = false;
+}
+
+// lio-mapping as the paper ran it on LiDAR alone: its front end feeding LOAM's odometry and mapping, with
+// its default deskew = false.
+FeatureVariant liomapping(const LoamParams& p) {
+  FeatureVariant v = loam_velodyne(p);
+  lio_front_end(v);
+  v.deskew = false;
+  return v;
+}
+
+// The paper's Fig. 6 experiment: A-LOAM's odometry and mapping on lio-mapping's features, which reject
+// occluded and parallel points where A-LOAM's own extraction does not.
+FeatureVariant aloam_with_lio_features(const LoamParams& p) {
+  FeatureVariant v = aloam(p);
+  lio_front_end(v);
+  return v;
+}
+
 }  // namespace
 
 FeatureVariant feature_variant(const std::string& method, const LoamParams& params) {
@@ -104,8 +133,12 @@ FeatureVariant feature_variant(const std::string& method, const LoamParams& para
     v = aloam(params);
   } else if (method == "floam") {
     v = floam(params);
+  } else if (method == "liomapping") {
+    v = liomapping(params);
+  } else if (method == "aloam-lio") {
+    v = aloam_with_lio_features(params);
   } else {
-    throw InputError("'" + method + "' is not a feature-wise method (loam, aloam, floam)");
+    throw InputError("'" + method + "' is not a feature-wise method (loam, aloam, floam, liomapping, aloam-lio)");
   }
   v.lines.fan = features::lidar_fan(params.lidar);
   // NOTE A.1: the originals derive rings from the elevation even where the driver gives them, and the

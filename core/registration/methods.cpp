@@ -43,6 +43,16 @@ const std::vector<Method>& registered_methods() {
        "constant-velocity prediction, no scan-to-scan stage",
        false, TargetKind::kKdTree, FactorKind::kPointToPoint, SolverKind::kGaussNewton, NdtSearch::kDirect7,
        {"loam"}, {"cpu"}, MethodFamily::kFeatureWise},
+      {"liomapping", "LIO-Mapping",
+       "LIO-Mapping's LiDAR front end (Ye et al. 2019: 8 sub-regions, its rejection tests and clock) feeding "
+       "LOAM's odometry and mapping, without an IMU as the paper ran it",
+       false, TargetKind::kKdTree, FactorKind::kPointToPoint, SolverKind::kGaussNewton, NdtSearch::kDirect7,
+       {"loam"}, {"cpu"}, MethodFamily::kFeatureWise},
+      {"aloam-lio", "Fig. 6 (A-LOAM with LIO-Mapping's features)",
+       "A-LOAM's odometry and mapping on LIO-Mapping's feature extraction, the paper's test of A-LOAM's missing "
+       "outlier rejection",
+       false, TargetKind::kKdTree, FactorKind::kPointToPoint, SolverKind::kGaussNewton, NdtSearch::kDirect7,
+       {"loam"}, {"cpu"}, MethodFamily::kFeatureWise},
   };
   return methods;
 }
