@@ -167,6 +167,13 @@ TEST_F(Occlusion, ParallelTestStillRunsAfterTheSecondBranch) {
   EXPECT_EQ(count, 1u);
   EXPECT_TRUE(masked(scene(50, 50), no_rejection(), &count).empty());
   EXPECT_EQ(count, 0u);
+  // lio-mapping skips test 2 after that branch too: 50 stays.
+  ExtractionParams lio;
+  lio.parallel_after_far_mask = false;
+  std::set<std::size_t> want = range_set(44, 49);
+  for (const std::size_t i : range_set(51, 56)) want.insert(i);
+  EXPECT_EQ(masked(scene(50, 50), lio, &count), want);
+  EXPECT_EQ(count, 12u);
 }
 
 // A rough circle (radius 10 m, +-5 cm radial noise, 1800 points): plenty of candidates above and below 0.1.

@@ -205,6 +205,24 @@ TEST(ScanLines, AzimuthClockRunsOverTheSweep) {
   }
 }
 
+// lio-mapping's clock (A.2 item 4): the azimuth turned since the first point over a full turn, so a sweep
+// of 1800 columns of 0.2 degrees ends at s = 1799/1800, whatever the start.
+TEST(ScanLines, FullTurnClockCountsTheAzimuthTurned) {
+  for (const float start : {0.0f, 1.0f, 3.0f, -2.5f}) {
+    const int columns = 1800;
+    ScanLineParams p = hdl32e_params();
+    p.time_rule = TimeRule::kFullTurn;
+    const ScanLines lines = make_scan_lines(hdl32e_sweep(columns, start), p);
+    for (int r = 0; r < 32; ++r) {
+      const std::size_t b = lines.begin[r], e = lines.end[r];
+      EXPECT_NEAR(lines.s[b], 0.0f, 1e-5f) << "start " << start;
+      for (std::size_t i = b; i < e; ++i) {
+        ASSERT_NEAR(lines.s[i], float(i - b) / float(columns), 2e-4f) << "start " << start << " column " << i - b;
+      }
+    }
+  }
+}
+
 TEST(ScanLines, TimeFieldWinsOverTheAzimuth) {
   PointCloud c = hdl32e_sweep(8, 0.0f);
   for (std::size_t i = 0; i < c.size(); ++i) c.time.push_back(0.1 * double(c.size() - 1 - i) / double(c.size()));
