@@ -158,9 +158,27 @@ bool fit_map_plane(const Vec3f* points, int n, const MapMatchParams& params, Vec
   return true;
 }
 
-MapMatcher::MapMatcher(const std::vector<Vec3f>& queries, const mapping::FeatureMap& map, mapping::FeatureClass cls,
+CloudNeighbors::CloudNeighbors(std::vector<Vec3f> points)
+    : points_(std::make_unique<std::vector<Vec3f>>(std::move(points))),
+      tree_(points_->empty() ? nullptr : std::make_unique<KdTree>(*points_)) {}
+
+int CloudNeighbors::nearest(Vec3f q, int k, float max_squared_distance, Vec3f* points, float* squared_distances) const {
+  if (!tree_) return 0;
+  uint32_t index[kMaxNeighbors];
+  float d2[kMaxNeighbors];
+  const int found = tree_->knn(q, std::min(k, kMaxNeighbors), index, d2);
+  int kept = 0;
+  // The same strict gate as the feature map's: LOAM's "5th neighbour closer than 1 m".
+  for (int i = 0; i < found && d2[i] < max_squared_distance; ++i, ++kept) {
+    points[i] = (*points_)[index[i]];
+    squared_distances[i] = d2[i];
+  }
+  return kept;
+}
+
+MapMatcher::MapMatcher(const std::vector<Vec3f>& queries, const MapNeighbors& map, FeatureFactorKind kind,
                        const MapMatchParams& params)
-    : queries_(queries), map_(map), cls_(cls), params_(params) {
+    : queries_(queries), map_(map), kind_(kind), params_(params) {
   params_.neighbors = std::clamp(params_.neighbors, 3, kMaxNeighbors);
 }
 
@@ -170,8 +188,8 @@ FeatureFactor MapMatcher::match(std::size_t i, const SweepPose& pose) const {
   Vec3f neighbors[kMaxNeighbors];
   float d2[kMaxNeighbors];
   const int k = params_.neighbors;
-  if (map_.nearest(cls_, q, k, params_.max_squared_distance, neighbors, d2) < k) return f;
-  if (cls_ == mapping::FeatureClass::kCorner) {
+  if (map_.nearest(q, k, params_.max_squared_distance, neighbors, d2) < k) return f;
+  if (kind_ == FeatureFactorKind::kLine) {
     if (fit_map_line(neighbors, k, params_, f.a, f.b)) f.kind = FeatureFactorKind::kLine;
   } else {
     float d;

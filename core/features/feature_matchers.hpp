@@ -76,18 +76,53 @@ struct MapMatchParams {
   float plane_gate = 0.2f;            // every neighbour within this of the fitted plane
 };
 
-// Map-bound points (rigid: their sweep fraction is ignored) against the map's corners or surfaces.
+// Where a map-bound point finds its neighbours: one class of the feature map, or a cloud (LeGO-LOAM's
+// local map of keyframes, rebuilt at each mapping as the original does).
+class MapNeighbors {
+ public:
+  virtual ~MapNeighbors() = default;
+  // The k nearest points within sqrt(max_squared_distance), nearest first; how many were found. Thread-safe.
+  virtual int nearest(Vec3f q, int k, float max_squared_distance, Vec3f* points, float* squared_distances) const = 0;
+  virtual std::size_t size() const = 0;
+};
+
+class FeatureMapNeighbors final : public MapNeighbors {
+ public:
+  FeatureMapNeighbors(const mapping::FeatureMap& map, mapping::FeatureClass cls) : map_(map), cls_(cls) {}
+  int nearest(Vec3f q, int k, float max_squared_distance, Vec3f* points, float* squared_distances) const override {
+    return map_.nearest(cls_, q, k, max_squared_distance, points, squared_distances);
+  }
+  std::size_t size() const override { return map_.window_size(cls_); }
+
+ private:
+  const mapping::FeatureMap& map_;
+  mapping::FeatureClass cls_;
+};
+
+class CloudNeighbors final : public MapNeighbors {
+ public:
+  explicit CloudNeighbors(std::vector<Vec3f> points);
+  int nearest(Vec3f q, int k, float max_squared_distance, Vec3f* points, float* squared_distances) const override;
+  std::size_t size() const override { return points_->size(); }
+
+ private:
+  std::unique_ptr<std::vector<Vec3f>> points_;  // apart, so the tree's reference stays valid
+  std::unique_ptr<KdTree> tree_;               // none for an empty cloud
+};
+
+// Map-bound points (rigid: their sweep fraction is ignored) against the map's corners (lines) or surfaces
+// (planes).
 class MapMatcher final : public FeatureMatcher {
  public:
-  MapMatcher(const std::vector<Vec3f>& queries, const mapping::FeatureMap& map, mapping::FeatureClass cls,
+  MapMatcher(const std::vector<Vec3f>& queries, const MapNeighbors& map, FeatureFactorKind kind,
              const MapMatchParams& params);
   std::size_t size() const override { return queries_.size(); }
   FeatureFactor match(std::size_t i, const SweepPose& pose) const override;
 
  private:
   const std::vector<Vec3f>& queries_;
-  const mapping::FeatureMap& map_;
-  mapping::FeatureClass cls_;
+  const MapNeighbors& map_;
+  FeatureFactorKind kind_;
   MapMatchParams params_;
 };
 

@@ -61,7 +61,10 @@ std::vector<Vec3f> to_world(const std::vector<Vec3f>& points, const Eigen::Isome
 }  // namespace
 
 FeatureOdometry::FeatureOdometry(Backend& backend, const OdometryParams& params)
-    : backend_(backend), variant_(feature_variant(params.method, params.loam)), map_(variant_.map) {
+    : backend_(backend),
+      variant_(feature_variant(params.method, params.loam)),
+      map_(variant_.map),
+      keyframes_(variant_.keyframes) {
   if (!runs_on(find_method(params.method), backend.name())) {
     throw InputError(params.method + " does not run on the " + backend.name() + " backend");
   }
@@ -84,7 +87,18 @@ FeatureOdometry::Odometry FeatureOdometry::scan_to_scan(features::FeatureSet& f,
   }
   const features::ScanEdgeMatcher edges(f.sharp, *last_corners_, variant_.scan_match);
   const features::ScanPlaneMatcher planes(f.flat, *last_surfaces_, variant_.scan_match);
-  out.result = align_features(backend_, {&edges, &planes}, last_motion_, variant_.odometry);
+  if (variant_.two_step_odometry) {
+    // LeGO-LOAM: the ground's planes fix roll, pitch and z, then the edges yaw, x and y.
+    FeatureSolverParams ground = variant_.odometry, edge = variant_.odometry;
+    ground.free = {true, true, false, false, false, true};
+    edge.free = {false, false, true, true, true, false};
+    const RegistrationResult first = align_features(backend_, {&planes}, last_motion_, ground);
+    const Eigen::Isometry3d after_ground = usable(first.T_target_source) ? first.T_target_source : last_motion_;
+    out.result = align_features(backend_, {&edges}, after_ground, edge);
+    out.result.stop = "ground: " + first.stop + "; edges: " + out.result.stop;
+  } else {
+    out.result = align_features(backend_, {&edges, &planes}, last_motion_, variant_.odometry);
+  }
   if (!usable(out.result.T_target_source)) {
     out.result.T_target_source = last_motion_;
     out.result.converged = false;
@@ -99,18 +113,29 @@ RegistrationResult FeatureOdometry::scan_to_map(const std::vector<Vec3f>& corner
                                                 const Eigen::Isometry3d& guess) {
   RegistrationResult result;
   result.T_target_source = guess;
-  map_.set_window(guess);
-  const std::size_t map_corners = map_.window_size(FeatureClass::kCorner);
-  const std::size_t map_surfaces = map_.window_size(FeatureClass::kSurface);
-  if (map_corners <= variant_.min_map_corners || map_surfaces <= variant_.min_map_surfaces) {
-    result.stop = "skipped: the map window has " + std::to_string(map_corners) + " corners and " +
-                  std::to_string(map_surfaces) + " surface points (needs more than " +
+  // The map points a search can see: the feature map's window, or the keyframes' local map.
+  std::unique_ptr<features::MapNeighbors> map_corners, map_surfaces;
+  if (variant_.keyframe_map) {
+    std::vector<Vec3f> local_corners, local_surfaces;
+    keyframes_.local_map(guess.translation(), local_corners, local_surfaces);
+    map_corners = std::make_unique<features::CloudNeighbors>(
+        voxel_centroids(backend_, local_corners, variant_.map.corner_leaf));
+    map_surfaces = std::make_unique<features::CloudNeighbors>(
+        voxel_centroids(backend_, local_surfaces, variant_.map.surface_leaf));
+  } else {
+    map_.set_window(guess);
+    map_corners = std::make_unique<features::FeatureMapNeighbors>(map_, FeatureClass::kCorner);
+    map_surfaces = std::make_unique<features::FeatureMapNeighbors>(map_, FeatureClass::kSurface);
+  }
+  if (map_corners->size() <= variant_.min_map_corners || map_surfaces->size() <= variant_.min_map_surfaces) {
+    result.stop = "skipped: the map around the sensor has " + std::to_string(map_corners->size()) + " corners and " +
+                  std::to_string(map_surfaces->size()) + " surface points (needs more than " +
                   std::to_string(variant_.min_map_corners) + " and " + std::to_string(variant_.min_map_surfaces) +
                   "); kept the prediction";
     return result;
   }
-  const features::MapMatcher edge_matcher(corners, map_, FeatureClass::kCorner, variant_.map_match);
-  const features::MapMatcher plane_matcher(surfaces, map_, FeatureClass::kSurface, variant_.map_match);
+  const features::MapMatcher edge_matcher(corners, *map_corners, FeatureFactorKind::kLine, variant_.map_match);
+  const features::MapMatcher plane_matcher(surfaces, *map_surfaces, FeatureFactorKind::kPlane, variant_.map_match);
   FeatureSolverParams params = variant_.mapping;
   if (variant_.mapping_outer_start > 0) {
     params.max_iterations = mapping_outer_ * params.reassociate_every;
@@ -123,6 +148,34 @@ RegistrationResult FeatureOdometry::scan_to_map(const std::vector<Vec3f>& corner
     result.stop = "non-finite pose, kept the prediction";
   }
   return result;
+}
+
+void FeatureOdometry::extract(const PointCloud& scan, features::FeatureSet& f, std::vector<Vec3f>& outliers,
+                              FrameResult& r, Stopwatch& stage) const {
+  const features::ScanLines lines = features::make_scan_lines(scan, variant_.lines);
+  r.points = lines.size();
+  r.times.preprocess = stage.lap();
+  f = features::extract_features(lines, variant_.extraction);
+  outliers.clear();
+}
+
+bool FeatureOdometry::mapping_due(bool first, double stamp) const {
+  if (first) return true;
+  // LeGO-LOAM: at least mapping_interval since the last mapping; loam_velodyne: every mapping_every-th
+  // odometry frame after the first (the 2nd, 4th, ...).
+  if (variant_.mapping_interval > 0.0) return stamp - last_mapping_stamp_ >= variant_.mapping_interval - 1e-6;
+  const std::size_t every = std::size_t(variant_.mapping_every);
+  return frames_ % every == every - 1;
+}
+
+void FeatureOdometry::remember(const std::vector<Vec3f>& corners, const std::vector<Vec3f>& surfaces,
+                               const Eigen::Isometry3d& T_world_sensor) {
+  if (variant_.keyframe_map) {
+    keyframes_.add(T_world_sensor, to_world(corners, T_world_sensor), to_world(surfaces, T_world_sensor));
+    return;
+  }
+  map_.insert(FeatureClass::kCorner, to_world(corners, T_world_sensor), T_world_sensor);
+  map_.insert(FeatureClass::kSurface, to_world(surfaces, T_world_sensor), T_world_sensor);
 }
 
 FrameResult FeatureOdometry::add_frame(const PointCloud& scan, double stamp) {
@@ -140,12 +193,10 @@ FrameResult FeatureOdometry::add_frame(const PointCloud& scan, double stamp) {
 
   // preprocess and features. A scan without usable rings has no features: its stages keep the prediction.
   features::FeatureSet f;
+  std::vector<Vec3f> outliers;  // LeGO-LOAM's unclustered points, extra surfaces for the mapping
   std::string no_features;
   try {
-    const features::ScanLines lines = features::make_scan_lines(scan, variant_.lines);
-    r.points = lines.size();
-    r.times.preprocess = stage.lap();
-    f = features::extract_features(lines, variant_.extraction);
+    extract(scan, f, outliers, r, stage);
   } catch (const InputError& e) {
     no_features = std::string("no features: ") + e.what();
     r.times.preprocess = stage.lap();
@@ -189,23 +240,22 @@ FrameResult FeatureOdometry::add_frame(const PointCloud& scan, double stamp) {
 
   // mapping: scan-to-map from the guess, then the frame's features into the map.
   Eigen::Isometry3d tracked = guess;
-  // The first frame starts the map; then mapping takes every mapping_every-th odometry frame (loam_velodyne
-  // hands its mapping the 2nd, 4th, ... frames after the first).
-  const std::size_t every = std::size_t(variant_.mapping_every);
-  if (first || frames_ % every == every - 1) {
+  if (mapping_due(first, stamp)) {
     const FeatureCloud& c = variant_.stack_less ? f.less_sharp : f.sharp;
     const FeatureCloud& s = variant_.stack_less ? f.less_flat : f.flat;
+    std::vector<Vec3f> surface_points = s.points;
+    surface_points.insert(surface_points.end(), outliers.begin(), outliers.end());
     const std::vector<Vec3f> corners = voxel_centroids(backend_, c.points, variant_.stack_corner_leaf);
-    const std::vector<Vec3f> surfaces = voxel_centroids(backend_, s.points, variant_.stack_surface_leaf);
+    const std::vector<Vec3f> surfaces = voxel_centroids(backend_, surface_points, variant_.stack_surface_leaf);
     if (first) {
       r.registration.stop = "first frame: starts the map";
     } else {
       r.registration = scan_to_map(corners, surfaces, guess);
       tracked = r.registration.T_target_source;
     }
-    map_.insert(FeatureClass::kCorner, to_world(corners, tracked), tracked);
-    map_.insert(FeatureClass::kSurface, to_world(surfaces, tracked), tracked);
+    remember(corners, surfaces, tracked);
     T_map_odom_ = tracked * T_world_odom.inverse();
+    last_mapping_stamp_ = stamp;
     r.keyframe = true;
   } else {
     r.registration = odometry.result;

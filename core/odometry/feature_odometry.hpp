@@ -38,8 +38,13 @@ class FeatureOdometry final : public OdometryPipeline {
   };
 
   Odometry scan_to_scan(features::FeatureSet& features, FrameResult& r);
+  void extract(const PointCloud& scan, features::FeatureSet& f, std::vector<Vec3f>& outliers, FrameResult& r,
+               Stopwatch& stage) const;
   RegistrationResult scan_to_map(const std::vector<Vec3f>& corners, const std::vector<Vec3f>& surfaces,
                                  const Eigen::Isometry3d& guess);
+  bool mapping_due(bool first, double stamp) const;
+  void remember(const std::vector<Vec3f>& corners, const std::vector<Vec3f>& surfaces,
+                const Eigen::Isometry3d& T_world_sensor);
 
   Backend& backend_;
   FeatureVariant variant_;
@@ -57,6 +62,8 @@ class FeatureOdometry final : public OdometryPipeline {
   Eigen::Isometry3d tracked_ = Eigen::Isometry3d::Identity();   // the last frame's mapped pose
   Eigen::Isometry3d velocity_ = Eigen::Isometry3d::Identity();  // its motion from the frame before
   mapping::FeatureMap map_;
+  mapping::KeyframeMap keyframes_;
+  double last_mapping_stamp_ = 0.0;
   int mapping_outer_ = 0;
 };
 

@@ -8,6 +8,7 @@
 #include "core/features/feature_matchers.hpp"
 #include "core/features/scan_lines.hpp"
 #include "core/mapping/feature_map.hpp"
+#include "core/mapping/keyframe_map.hpp"
 #include "core/odometry/params.hpp"
 #include "core/registration/feature_solver.hpp"
 
@@ -24,11 +25,18 @@ struct FeatureVariant {
   bool deskew = false;
   features::ScanMatchParams scan_match;
   FeatureSolverParams odometry;
+  // LeGO-LOAM: flats against the last less-flat cloud for roll, pitch and z, then edges against the last
+  // less-sharp cloud for yaw, x and y, each with `odometry`'s schedule.
+  bool two_step_odometry = false;
   std::size_t min_last_corners = 10, min_last_surfaces = 100;
   // loam_velodyne accumulates the odometry with yaw and forward translation scaled by 1.05 (C.2 NOTE).
   double accumulation_gain = 1.0;
 
-  // Scan-to-map (C.3, C.4).
+  // Scan-to-map (C.3, C.4): the feature map (loam_velodyne's and A-LOAM's cubes, F-LOAM's box), or
+  // LeGO-LOAM's keyframes, merged into a local map at each mapping run.
+  bool keyframe_map = false;
+  mapping::KeyframeMapParams keyframes;
+  double mapping_interval = 0.0;  // s: LeGO-LOAM maps only when 0.3 s have passed since its last mapping
   mapping::FeatureMapParams map;
   float stack_corner_leaf = 0.2f, stack_surface_leaf = 0.4f;  // the scan's map-bound points
   bool stack_less = true;  // the less-sharp / less-flat clouds go to the map (false: sharp / flat)

@@ -18,13 +18,21 @@ std::size_t count_factors(const std::vector<FeatureFactor>& factors) {
 
 // loam_velodyne's degeneracy handling: the projection onto the eigenvectors of H whose eigenvalues reach
 // the threshold (its matP = V^-1 V2 with the weak rows of V zeroed).
-Matrix6d strong_directions(const Matrix6d& H, double threshold) {
-  const Eigen::SelfAdjointEigenSolver<Matrix6d> eig(H);
-  Matrix6d P = Matrix6d::Zero();
-  for (int k = 0; k < 6; ++k) {
+Eigen::MatrixXd strong_directions(const Eigen::MatrixXd& H, double threshold) {
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(H);
+  Eigen::MatrixXd P = Eigen::MatrixXd::Zero(H.rows(), H.cols());
+  for (int k = 0; k < int(H.rows()); ++k) {
     if (eig.eigenvalues()(k) >= threshold) P += eig.eigenvectors().col(k) * eig.eigenvectors().col(k).transpose();
   }
   return P;
+}
+
+std::vector<int> free_indices(const std::array<bool, 6>& free) {
+  std::vector<int> out;
+  for (int k = 0; k < 6; ++k) {
+    if (free[std::size_t(k)]) out.push_back(k);
+  }
+  return out;
 }
 
 }  // namespace
@@ -41,7 +49,9 @@ RegistrationResult align_features(Backend& backend, const std::vector<const Feat
   result.T_target_source = guess;
   Eigen::Isometry3d T = guess;
   std::vector<std::vector<FeatureFactor>> factors(matchers.size());
-  Matrix6d projection = Matrix6d::Identity();
+  const std::vector<int> dof = free_indices(params.free);
+  const int m = int(dof.size());
+  Eigen::MatrixXd projection = Eigen::MatrixXd::Identity(m, m);
   LinearSystem6 system;
   clear(system);
   const int reassociate = params.reassociate_every > 0 ? params.reassociate_every : 1;
@@ -69,9 +79,19 @@ RegistrationResult align_features(Backend& backend, const std::vector<const Feat
       result.stop = "fewer than 6 weighted correspondences";
       break;
     }
-    const Matrix6d H = to_matrix(system);
+    // The free block of the system: H_ff dx_f = -b_f.
+    const Matrix6d H6 = to_matrix(system);
+    const Vector6d b6 = to_vector(system);
+    Eigen::MatrixXd H(m, m);
+    Eigen::VectorXd b(m);
+    for (int i = 0; i < m; ++i) {
+      b(i) = b6(dof[std::size_t(i)]);
+      for (int j = 0; j < m; ++j) H(i, j) = H6(dof[std::size_t(i)], dof[std::size_t(j)]);
+    }
     if (iteration == 0 && params.degeneracy_threshold > 0) projection = strong_directions(H, params.degeneracy_threshold);
-    const Vector6d dx = params.step_scale * (projection * H.ldlt().solve(-to_vector(system)));
+    const Eigen::VectorXd step = params.step_scale * (projection * H.ldlt().solve(-b));
+    Vector6d dx = Vector6d::Zero();
+    for (int i = 0; i < m; ++i) dx(dof[std::size_t(i)]) = step(i);
     if (!dx.allFinite()) {
       result.stop = "singular system";
       break;

@@ -4,6 +4,7 @@
 // schedule of the same loop: re-associate every `reassociate_every` iterations (loam_velodyne's
 // odometry: 5, its mapping: 1, A-LOAM's and F-LOAM's Ceres loops: 4 = one outer loop), weight the
 // residuals, project out weak directions, damp the step, stop on a small step or the cap.
+#include <array>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,9 @@ struct FeatureSolverParams {
   double rotation_epsilon_deg = 0.0;  // converged when a step turns less than this...
   double translation_epsilon = 0.0;   // ...and moves less than this (m); 0 and 0: run the whole schedule
   std::size_t min_correspondences = 10;
+  // The tangent directions solved for, (rotation x, y, z, translation x, y, z); the others stay at the
+  // guess. LeGO-LOAM's two steps: ground planes fix roll, pitch and z; edges then yaw, x and y.
+  std::array<bool, 6> free = {true, true, true, true, true, true};
 };
 
 // Registers the features of `matchers` from the guess (a pose at the sweep's end; interpolated per point by
