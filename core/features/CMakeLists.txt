@@ -1,1 +1,2 @@
-target_sources(canyon_core PRIVATE feature_extraction.cpp feature_matchers.cpp scan_lines.cpp)
+target_sources(canyon_core PRIVATE feature_extraction.cpp feature_matchers.cpp lego_features.cpp range_image.cpp
+                                   scan_lines.cpp)
