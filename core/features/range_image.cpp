@@ -53,6 +53,60 @@ inline int row_of(const Vec3f& p, const RangeImageParams& params) {
   return int(r);
 }
 
+// atan2 in degrees within kFastAtanErrDeg (a degree-11 odd polynomial on [0, 1]; measured worst 1.2e-4 deg).
+// The projection uses it to find the pixel, and takes LeGO-LOAM's exact expression only for the points whose
+// approximate angle lies within the error (plus the exact expression's own float rounding) of a bin edge, so
+// the pixels are those of the exact formula.
+constexpr float kFastAtanErrDeg = 3e-4f;
+constexpr float kExactSlackDeg = 1e-4f;
+
+inline float fast_atan2_deg(float y, float x) {
+  const float ax = std::fabs(x), ay = std::fabs(y);
+  const float mx = std::max(ax, ay), mn = std::min(ax, ay);
+  const float a = mn / mx, q = a * a;
+  float r = (((((-0.01172120f * q + 0.05265332f) * q - 0.11643287f) * q + 0.19354346f) * q - 0.33262347f) * q +
+             0.99997726f) *
+            a;
+  if (ay > ax) r = 1.57079637f - r;
+  if (x < 0.0f) r = 3.14159274f - r;
+  if (y < 0.0f) r = -r;
+  return r * 57.2957795f;
+}
+
+class FastPixel {
+ public:
+  explicit FastPixel(const RangeImageParams& p)
+      : p_(p),
+        inv_x_(1.0f / p.ang_res_x_deg),
+        inv_y_(1.0f / p.ang_res_y_deg),
+        margin_x_((kFastAtanErrDeg + kExactSlackDeg) / p.ang_res_x_deg + 1e-5f),
+        margin_y_((kFastAtanErrDeg + kExactSlackDeg) / p.ang_res_y_deg + 1e-5f) {}
+
+  int column(const Vec3f& q) const {
+    if (!(std::fabs(q.x) + std::fabs(q.y) > 1e-20f)) return column_of(q, p_);
+    const float h = fast_atan2_deg(q.x, q.y);
+    if (std::fabs(h) > 179.0f) return column_of(q, p_);  // the atan2 seam
+    const float u = (h - 90.0f) * inv_x_;                  // the column is -round(u) + columns / 2
+    const float f = u - std::floor(u);
+    if (std::fabs(f - 0.5f) < margin_x_ || std::fabs(u) > 1e6f) return column_of(q, p_);
+    int col = (-int(std::lround(u)) + p_.columns / 2) % p_.columns;
+    return col < 0 ? col + p_.columns : col;
+  }
+
+  int row(const Vec3f& q) const {
+    const float rho = std::sqrt(q.x * q.x + q.y * q.y);
+    if (!(rho + std::fabs(q.z) > 1e-20f)) return row_of(q, p_);
+    const float u = (fast_atan2_deg(q.z, rho) + p_.ang_bottom_deg) * inv_y_;
+    if (std::fabs(u - std::round(u)) < margin_y_) return row_of(q, p_);
+    if (!(u > -1.0f && u < float(p_.rows))) return -1;
+    return int(u);
+  }
+
+ private:
+  const RangeImageParams& p_;
+  float inv_x_, inv_y_, margin_x_, margin_y_;
+};
+
 }  // namespace
 
 RangeImageParams range_image_params(const std::string& sensor) {
@@ -117,14 +171,15 @@ void project(const PointCloud& scan, const RangeImageParams& params, RangeImage&
   const Vec3f* pts = scan.points.data();
   const uint16_t* rings = ring_field ? scan.ring.data() : nullptr;
   const float min_range = params.min_range;
+  const FastPixel fast(params);
 #pragma omp parallel for schedule(static) if (n > 8192)
   for (std::ptrdiff_t k = 0; k < std::ptrdiff_t(n); ++k) {
     const Vec3f& p = pts[k];
     pixel_of[k] = -1;
     if (!finite(p)) continue;
-    const int row = rings ? (rings[k] < params.rows ? int(rings[k]) : -1) : row_of(p, params);
+    const int row = rings ? (rings[k] < params.rows ? int(rings[k]) : -1) : fast.row(p);
     if (row < 0) continue;
-    const int col = column_of(p, params);
+    const int col = fast.column(p);
     if (col < 0) continue;
     const float r = std::sqrt(p.x * p.x + p.y * p.y + p.z * p.z);
     if (r < min_range) continue;

@@ -517,11 +517,14 @@ void print(const std::string& name, const PointCloud& scan, const LegoFrontEnd& 
 
 // Median of repeated runs: per stage and the total.
 void time_front_end(const std::string& name, const PointCloud& scan, LegoFrontEnd& front) {
-  std::vector<double> seg, feat, proj, total;
+  std::vector<double> seg, feat, proj, total, ground, bfs, cloud;
   for (int k = 0; k < 21; ++k) {
     front.process(scan);
     const auto& t = front.timing();
     proj.push_back(t.project);
+    ground.push_back(t.ground);
+    bfs.push_back(t.segment);
+    cloud.push_back(t.cloud);
     seg.push_back(t.ground + t.segment + t.cloud);
     feat.push_back(t.features);
     total.push_back(t.total());
@@ -531,8 +534,8 @@ void time_front_end(const std::string& name, const PointCloud& scan, LegoFrontEn
     return v[v.size() / 2];
   };
   std::cout << "[lego] " << name << " timing (median of 21): projection " << median(proj)
-            << " ms, ground+segmentation+cloud " << median(seg) << " ms, features " << median(feat) << " ms, total "
-            << median(total) << " ms\n";
+            << " ms, ground+segmentation+cloud " << median(seg) << " ms (" << median(ground) << " + " << median(bfs)
+            << " + " << median(cloud) << "), features " << median(feat) << " ms, total " << median(total) << " ms\n";
 }
 
 // min_ground: a share of the image's points. The VLP-16 frames are indoor, the sensor on a stand: its lowest ring
@@ -560,6 +563,22 @@ void expect_sensible(const LegoFrontEnd& front, std::size_t min_ground_percent) 
   EXPECT_GT(below, ground * 9 / 10);
 }
 
+// The projection's fast pixel search gives the pixels of the exact formulas (range_image_row/column).
+void expect_exact_pixels(const PointCloud& scan, const RangeImageParams& p, const RangeImage& image) {
+  std::vector<float> range(image.range.size(), kNoRange);
+  for (std::size_t k = 0; k < scan.size(); ++k) {
+    const Vec3f& q = scan.points[k];
+    const int row = scan.has_ring() ? (scan.ring[k] < p.rows ? int(scan.ring[k]) : -1) : range_image_row(q, p);
+    const int col = range_image_column(q, p);
+    const float r = std::sqrt(q.x * q.x + q.y * q.y + q.z * q.z);
+    if (row < 0 || col < 0 || r < p.min_range) continue;
+    range[image.index(row, col)] = r;
+  }
+  std::size_t differ = 0;
+  for (std::size_t k = 0; k < range.size(); ++k) differ += range[k] != image.range[k];
+  EXPECT_EQ(differ, 0u);
+}
+
 TEST(LegoReal, Vlp16Frames) {
   const char* dir = "nebula_sensor_frames/vlp16_5frames";
   CANYON_REQUIRE_DATA(dir);
@@ -573,6 +592,7 @@ TEST(LegoReal, Vlp16Frames) {
     const PointCloud scan = read_scan(file);
     ASSERT_TRUE(scan.has_ring());
     front.process(scan);
+    expect_exact_pixels(scan, range_image_params("vlp16"), front.image());
     print("VLP-16 " + file.filename().string(), scan, front);
     expect_sensible(front, 1);
   }
@@ -586,6 +606,7 @@ TEST(LegoReal, Hdl32eScanByTheFormula) {
   ASSERT_FALSE(scan.has_ring());
   LegoFrontEnd front(range_image_params("hdl32e"));
   front.process(scan);
+  expect_exact_pixels(scan, range_image_params("hdl32e"), front.image());
   print("HDL-32E 251370668", scan, front);
   expect_sensible(front, 10);
   time_front_end("HDL-32E 251370668", scan, front);
