@@ -65,6 +65,7 @@ FeatureOdometry::FeatureOdometry(Backend& backend, const OdometryParams& params)
       variant_(feature_variant(params.method, params.loam)),
       map_(variant_.map),
       keyframes_(variant_.keyframes) {
+  if (variant_.range_image) lego_ = std::make_unique<features::LegoFrontEnd>(variant_.image, variant_.lego);
   if (!runs_on(find_method(params.method), backend.name())) {
     throw InputError(params.method + " does not run on the " + backend.name() + " backend");
   }
@@ -151,12 +152,26 @@ RegistrationResult FeatureOdometry::scan_to_map(const std::vector<Vec3f>& corner
 }
 
 void FeatureOdometry::extract(const PointCloud& scan, features::FeatureSet& f, std::vector<Vec3f>& outliers,
-                              FrameResult& r, Stopwatch& stage) const {
+                              FrameResult& r, Stopwatch& stage) {
+  if (lego_) {
+    // The range image and its segmentation are LeGO-LOAM's preprocessing; its features follow.
+    const features::LegoFeatures& out = lego_->process(scan);
+    r.points = lego_->segmented().size();
+    f = out.features;
+    outliers = out.outliers;
+    // The front end's own clock splits its time: the features' part, the rest as preprocessing.
+    const double ms = stage.lap();
+    r.times.features = std::min(ms, lego_->timing().features);
+    r.times.preprocess = ms - r.times.features;
+    if (f.sharp.empty() && f.flat.empty()) throw InputError("the segmented scan has no edge and no ground point");
+    return;
+  }
   const features::ScanLines lines = features::make_scan_lines(scan, variant_.lines);
   r.points = lines.size();
   r.times.preprocess = stage.lap();
   f = features::extract_features(lines, variant_.extraction);
   outliers.clear();
+  r.times.features = stage.lap();
 }
 
 bool FeatureOdometry::mapping_due(bool first, double stamp) const {
@@ -199,10 +214,9 @@ FrameResult FeatureOdometry::add_frame(const PointCloud& scan, double stamp) {
     extract(scan, f, outliers, r, stage);
   } catch (const InputError& e) {
     no_features = std::string("no features: ") + e.what();
-    r.times.preprocess = stage.lap();
+    r.times.preprocess += stage.lap();
   }
   r.features = {f.sharp.size(), f.less_sharp.size(), f.flat.size(), f.less_flat.size()};
-  r.times.features = stage.lap();
 
   // optimize: scan-to-scan odometry. Until the reference lies at its sweep's end the match is rigid.
   const bool first = frames_ == 0;

@@ -39,7 +39,7 @@ class FeatureOdometry final : public OdometryPipeline {
 
   Odometry scan_to_scan(features::FeatureSet& features, FrameResult& r);
   void extract(const PointCloud& scan, features::FeatureSet& f, std::vector<Vec3f>& outliers, FrameResult& r,
-               Stopwatch& stage) const;
+               Stopwatch& stage);
   RegistrationResult scan_to_map(const std::vector<Vec3f>& corners, const std::vector<Vec3f>& surfaces,
                                  const Eigen::Isometry3d& guess);
   bool mapping_due(bool first, double stamp) const;
@@ -61,6 +61,7 @@ class FeatureOdometry final : public OdometryPipeline {
   Eigen::Isometry3d T_map_odom_ = Eigen::Isometry3d::Identity();    // mapping's correction of the chain
   Eigen::Isometry3d tracked_ = Eigen::Isometry3d::Identity();   // the last frame's mapped pose
   Eigen::Isometry3d velocity_ = Eigen::Isometry3d::Identity();  // its motion from the frame before
+  std::unique_ptr<features::LegoFrontEnd> lego_;  // LeGO-LOAM's front end, with its reused buffers
   mapping::FeatureMap map_;
   mapping::KeyframeMap keyframes_;
   double last_mapping_stamp_ = 0.0;

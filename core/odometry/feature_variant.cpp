@@ -123,6 +123,25 @@ FeatureVariant aloam_with_lio_features(const LoamParams& p) {
   return v;
 }
 
+// RobustFieldAutonomyLab/LeGO-LOAM without loop closure and iSAM2 (off in the paper's configuration):
+// range-image segmentation, edges from non-ground and flats from ground points, the two-step odometry
+// with loam_velodyne's weights and deskew, mapping on keyframes every 0.3 m within 50 m at most every 0.3 s.
+FeatureVariant legoloam(const LoamParams& p) {
+  FeatureVariant v = loam_velodyne(p);
+  v.range_image = true;
+  v.image = p.lidar == "hdl64e" ? features::ring_field_layout(64, 1800) : features::range_image_params(p.lidar);
+  v.lego.flat_break_before_mask = !p.fixed;
+  v.two_step_odometry = true;
+  v.accumulation_gain = 1.0;
+  v.keyframe_map = true;
+  v.mapping_every = 1;
+  v.mapping_interval = 0.3;
+  v.map.corner_leaf = 0.2f;
+  v.map.surface_leaf = 0.4f;
+  v.min_map_surfaces = 100;
+  return v;
+}
+
 }  // namespace
 
 FeatureVariant feature_variant(const std::string& method, const LoamParams& params) {
@@ -137,8 +156,10 @@ FeatureVariant feature_variant(const std::string& method, const LoamParams& para
     v = liomapping(params);
   } else if (method == "aloam-lio") {
     v = aloam_with_lio_features(params);
+  } else if (method == "legoloam") {
+    v = legoloam(params);
   } else {
-    throw InputError("'" + method + "' is not a feature-wise method (loam, aloam, floam, liomapping, aloam-lio)");
+    throw InputError("'" + method + "' is not a feature-wise method (loam, aloam, floam, liomapping, aloam-lio, legoloam)");
   }
   v.lines.fan = features::lidar_fan(params.lidar);
   // NOTE A.1: the originals derive rings from the elevation even where the driver gives them, and the

@@ -6,6 +6,7 @@
 
 #include "core/features/feature_extraction.hpp"
 #include "core/features/feature_matchers.hpp"
+#include "core/features/lego_features.hpp"
 #include "core/features/scan_lines.hpp"
 #include "core/mapping/feature_map.hpp"
 #include "core/mapping/keyframe_map.hpp"
@@ -17,6 +18,10 @@ namespace canyon {
 struct FeatureVariant {
   features::ScanLineParams lines;
   features::ExtractionParams extraction;
+  // LeGO-LOAM's front end instead: range image, ground, segmentation, range-curvature features.
+  bool range_image = false;
+  features::RangeImageParams image;
+  features::LegoFeatureParams lego;
 
   // Scan-to-scan odometry against the last frame's less-sharp and less-flat clouds (C.1, C.2).
   bool scan_to_scan = true;

@@ -25,14 +25,15 @@ RegistrationResult register_scans(Backend& backend, const PointCloud& target, co
   if (!is_point_wise(find_method(params.method))) {
     // A feature-wise method registers a pair as its odometry does two frames: scan-to-scan, then mapping
     // against the map of the first. Two scans need not be consecutive sweeps, so no sweep motion is
-    // assumed: both are taken as rigid.
+    // assumed: both are taken as rigid. The second scan is stamped a second later, beyond every variant's
+    // mapping cadence (LeGO-LOAM's 0.3 s), so that it is mapped against the first.
     OdometryParams rigid = params;
     rigid.loam.deskew = false;
     validate(rigid);
     FeatureOdometry odometry(backend, rigid);
     odometry.set_initial_motion(initial_guess);
     about(target_name, [&] { return odometry.add_frame(target, 0.0); });
-    const FrameResult second = about(source_name, [&] { return odometry.add_frame(source, 0.1); });
+    const FrameResult second = about(source_name, [&] { return odometry.add_frame(source, 1.0); });
     RegistrationResult result = second.registration;
     result.T_target_source = second.T_world_frame;
     return result;

@@ -43,6 +43,11 @@ const std::vector<Method>& registered_methods() {
        "constant-velocity prediction, no scan-to-scan stage",
        false, TargetKind::kKdTree, FactorKind::kPointToPoint, SolverKind::kGaussNewton, NdtSearch::kDirect7,
        {"loam"}, {"cpu"}, MethodFamily::kFeatureWise},
+      {"legoloam", "LeGO-LOAM",
+       "LeGO-LOAM (Shan and Englot 2018) without loop closure: range-image ground and segmentation, two-step "
+       "odometry (ground: roll, pitch, z; edges: yaw, x, y), mapping on keyframes every 0.3 m within 50 m",
+       false, TargetKind::kKdTree, FactorKind::kPointToPoint, SolverKind::kGaussNewton, NdtSearch::kDirect7,
+       {"loam"}, {"cpu"}, MethodFamily::kFeatureWise},
       {"liomapping", "LIO-Mapping",
        "LIO-Mapping's LiDAR front end (Ye et al. 2019: 8 sub-regions, its rejection tests and clock) feeding "
        "LOAM's odometry and mapping, without an IMU as the paper ran it",
