@@ -64,7 +64,8 @@ FeatureOdometry::FeatureOdometry(Backend& backend, const OdometryParams& params)
     : backend_(backend),
       variant_(feature_variant(params.method, params.loam)),
       map_(variant_.map),
-      keyframes_(variant_.keyframes) {
+      keyframes_(variant_.keyframes),
+      lidar_(params.loam.lidar) {
   if (variant_.range_image) lego_ = std::make_unique<features::LegoFrontEnd>(variant_.image, variant_.lego);
   if (!runs_on(find_method(params.method), backend.name())) {
     throw InputError(params.method + " does not run on the " + backend.name() + " backend");
@@ -207,6 +208,11 @@ FrameResult FeatureOdometry::add_frame(const PointCloud& scan, double stamp) {
   r.raw_points = scan.size();
 
   // preprocess and features. A scan without usable rings has no features: its stages keep the prediction.
+  if (lego_ && !variant_.image.elevation_layout && !scan.has_ring()) {
+    // Not a bad scan but a sensor the range image cannot place: every scan would fail the same way.
+    throw InputError("the scan has no `ring` field, and loam.lidar '" + lidar_ +
+                     "' has no known row layout for LeGO-LOAM's range image (hdl32e, vlp16 do)");
+  }
   features::FeatureSet f;
   std::vector<Vec3f> outliers;  // LeGO-LOAM's unclustered points, extra surfaces for the mapping
   std::string no_features;

@@ -11,6 +11,7 @@
 // is the sweep's start (the scan's stamp, as for every other method): T_world_end * T_start_end^-1.
 // Without deskew the scan is one rigid snapshot and the tracked pose is the frame's pose.
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "core/backend/backend.hpp"
@@ -23,8 +24,9 @@ class FeatureOdometry final : public OdometryPipeline {
  public:
   // Throws InputError for a method that is not feature-wise. The backend must outlive the odometry.
   FeatureOdometry(Backend& backend, const OdometryParams& params);
-  // Throws InputError only for the start-up frames (loam.startup_frames); a scan without usable rings or
-  // features keeps the prediction, with the reason in odometry_stop / registration.stop.
+  // Throws InputError for the start-up frames (loam.startup_frames) and, for LeGO-LOAM, a scan without a
+  // ring field from a sensor without a known row layout; a scan without usable rings or features keeps the
+  // prediction, with the reason in odometry_stop / registration.stop.
   FrameResult add_frame(const PointCloud& scan, double stamp) override;
   const Trajectory& trajectory() const override { return trajectory_; }
   // The motion expected from the first frame to the second (identity unless set): the scan-to-scan guess,
@@ -65,6 +67,7 @@ class FeatureOdometry final : public OdometryPipeline {
   mapping::FeatureMap map_;
   mapping::KeyframeMap keyframes_;
   double last_mapping_stamp_ = 0.0;
+  std::string lidar_;
   int mapping_outer_ = 0;
 };
 

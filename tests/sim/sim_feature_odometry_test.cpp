@@ -9,6 +9,7 @@
 #include "core/math/se3.hpp"
 #include "core/odometry/odometry.hpp"
 #include "core/registration/methods.hpp"
+#include "core/types/error.hpp"
 #include "cpu/cpu_backend.hpp"
 #include "tools/sim/simulator.hpp"
 
@@ -153,6 +154,26 @@ TEST(FeatureOdometry, UnusableScansKeepThePredictionWithAReason) {
       EXPECT_TRUE(next.T_world_frame.matrix().allFinite()) << method << " " << what;
     }
   }
+}
+
+// LeGO-LOAM's range image needs a row per point: without a ring field, a sensor without a known row layout
+// is an error that names the field, for every scan.
+TEST(FeatureOdometry, LegoLoamWithoutRingFieldOrLayoutNamesTheField) {
+  cpu::CpuBackend backend(2);
+  OdometryParams params;
+  params.method = "legoloam";
+  params.loam.lidar = "hdl64e";
+  Odometry odometry(backend, params);
+  PointCloud no_ring = drive()[0].cloud;
+  no_ring.ring.clear();
+  try {
+    odometry.add_frame(no_ring, 0.0);
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("`ring`"), std::string::npos) << e.what();
+  }
+  EXPECT_TRUE(odometry.trajectory().empty());
+  EXPECT_NO_THROW(odometry.add_frame(drive()[0].cloud, 0.0));  // with the field it runs
 }
 
 }  // namespace
