@@ -60,7 +60,7 @@ StageSamples run_pair(const std::string& method, const PointCloud& a, const Poin
   for (int k = 0; k < kPairRepeats; ++k) {
     Odometry odometry(backend, params);
     odometry.add_frame(a, 0.0);
-    add(s, odometry.add_frame(b, 0.1));
+    add(s, odometry.add_frame(b, 1.0));  // a second later, as canyon register stamps it: every variant maps it
   }
   return s;
 }
