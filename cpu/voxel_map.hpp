@@ -8,23 +8,12 @@
 
 #include <tsl/robin_map.h>
 
+#include "core/math/voxel_key.hpp"
+
 #include "core/math/ndt_voxel.hpp"
 #include "core/types/point_cloud.hpp"
 
 namespace canyon::cpu {
-
-// std::hash of an integer is the identity, and robin_map takes its low bits: for packed voxel keys those are
-// the z coordinate alone. A 64-bit finaliser (MurmurHash3's fmix64) spreads every coordinate over the table.
-struct VoxelKeyHash {
-  std::size_t operator()(uint64_t k) const {
-    k ^= k >> 33;
-    k *= 0xff51afd7ed558ccdULL;
-    k ^= k >> 33;
-    k *= 0xc4ceb9fe1a85ec53ULL;
-    k ^= k >> 33;
-    return std::size_t(k);
-  }
-};
 
 struct GaussianVoxelMap {
   float resolution = 1.0f;

@@ -7,6 +7,7 @@
 #include <functional>
 #include <utility>
 
+#include "core/features/leaf_grid.hpp"
 #include "core/types/error.hpp"
 
 namespace canyon::features {
@@ -61,7 +62,6 @@ inline float key_curvature(uint64_t key) {
   return c;
 }
 
-constexpr int kCellBits = 21;  // per axis in a packed voxel key: 2^20 cells each side of the origin
 
 enum Label : uint8_t { kNone = 0, kEdge = 1, kFlat = 2 };
 
@@ -260,54 +260,10 @@ class Extractor {
       return;
     }
     if (less_flat_.empty()) return;
-    const float inv = 1.0f / p_.less_flat_leaf;
-    // Consecutive points of a ring mostly share a cell: sum runs first, then order the runs by (cell, first
-    // point) and merge the runs of each cell.
-    runs_.clear();
-    order_.clear();
-    for (const uint32_t i : less_flat_) {
-      const Vec3f& q = q_[i];
-      const uint64_t key = cell(q.z * inv) << (2 * kCellBits) | cell(q.y * inv) << kCellBits | cell(q.x * inv);
-      if (runs_.empty() || order_.back().first != key) {
-        order_.emplace_back(key, uint32_t(runs_.size()));
-        runs_.push_back(Run{});
-      }
-      Run& r = runs_.back();
-      r.x += q.x;
-      r.y += q.y;
-      r.z += q.z;
-      r.ring += lines_.ring[b_ + i];
-      r.s += lines_.s[b_ + i];
-      ++r.n;
-    }
-    std::sort(order_.begin(), order_.end());
-    for (std::size_t k = 0; k < order_.size();) {
-      Run sum;
-      std::size_t m = k;
-      for (; m < order_.size() && order_[m].first == order_[k].first; ++m) {
-        const Run& r = runs_[order_[m].second];
-        sum.x += r.x, sum.y += r.y, sum.z += r.z, sum.ring += r.ring, sum.s += r.s, sum.n += r.n;
-      }
-      const double w = 1.0 / double(sum.n);
-      out.points.push_back(Vec3f{float(sum.x * w), float(sum.y * w), float(sum.z * w)});
-      out.ring.push_back(float(sum.ring * w));
-      out.s.push_back(float(sum.s * w));
-      k = m;
-    }
+    grid_.begin(p_.less_flat_leaf, "a ring");
+    for (const uint32_t i : less_flat_) grid_.add(q_[i], float(lines_.ring[b_ + i]), lines_.s[b_ + i]);
+    grid_.emit(out);
   }
-
-  // A cell index floor(v) offset into [0, 2^21), so that packed keys order like the signed indices.
-  uint64_t cell(float v) const {
-    const float k = std::floor(v) + float(1 << (kCellBits - 1));
-    if (!(k >= 0.0f && k < float(1 << kCellBits)))
-      throw InputError("less-flat leaf " + std::to_string(p_.less_flat_leaf) + " m is too small for ring " +
-                       std::to_string(lines_.ring[b_]) + ": a point lies more than 2^20 cells from the origin");
-    return uint64_t(k);
-  }
-  struct Run {
-    double x = 0, y = 0, z = 0, ring = 0, s = 0;
-    std::size_t n = 0;
-  };
 
   const ScanLines& lines_;
   const ExtractionParams& p_;
@@ -318,8 +274,7 @@ class Extractor {
   std::vector<uint8_t> rejected_, picked_, label_;
   std::vector<uint64_t> cand_;
   std::vector<uint32_t> less_flat_;
-  std::vector<Run> runs_;
-  std::vector<std::pair<uint64_t, uint32_t>> order_;  // (packed cell, run): runs in input order within a cell
+  LeafGrid grid_;
 };
 
 }  // namespace

@@ -30,17 +30,22 @@ ScanReference::ScanReference(FeatureCloud cloud)
     : cloud_(std::make_unique<FeatureCloud>(std::move(cloud))),
       tree_(cloud_->empty() ? nullptr : std::make_unique<KdTree>(cloud_->points)) {}
 
-ScanEdgeMatcher::ScanEdgeMatcher(const FeatureCloud& queries, const ScanReference& reference,
-                                 const ScanMatchParams& params)
-    : queries_(queries), reference_(reference), params_(params) {}
+ScanMatcher::ScanMatcher(FeatureFactorKind kind, const FeatureCloud& queries, const ScanReference& reference,
+                         const ScanMatchParams& params)
+    : kind_(kind), queries_(queries), reference_(reference), params_(params) {}
 
-FeatureFactor ScanEdgeMatcher::match(std::size_t i, const SweepPose& pose) const {
+FeatureFactor ScanMatcher::match(std::size_t i, const SweepPose& pose) const {
   FeatureFactor f = no_factor(queries_, i);
   if (reference_.size() == 0) return f;
+  // TransformToStart, then the nearest reference point j within the gate.
   const Vec3f q = apply(interpolate_pose(pose, f.s), f.point);
   uint32_t j;
   float dj;
   if (!reference_.tree().nearest(q, params_.max_squared_distance, j, dj)) return f;
+  return kind_ == FeatureFactorKind::kLine ? line(f, q, j) : plane(f, q, j);
+}
+
+FeatureFactor ScanMatcher::line(FeatureFactor f, Vec3f q, uint32_t j) const {
   const FeatureCloud& ref = reference_.cloud();
   const int scan = ring_of(ref, j);
   float best = params_.max_squared_distance;
@@ -63,17 +68,7 @@ FeatureFactor ScanEdgeMatcher::match(std::size_t i, const SweepPose& pose) const
   return f;
 }
 
-ScanPlaneMatcher::ScanPlaneMatcher(const FeatureCloud& queries, const ScanReference& reference,
-                                   const ScanMatchParams& params)
-    : queries_(queries), reference_(reference), params_(params) {}
-
-FeatureFactor ScanPlaneMatcher::match(std::size_t i, const SweepPose& pose) const {
-  FeatureFactor f = no_factor(queries_, i);
-  if (reference_.size() == 0) return f;
-  const Vec3f q = apply(interpolate_pose(pose, f.s), f.point);
-  uint32_t j;
-  float dj;
-  if (!reference_.tree().nearest(q, params_.max_squared_distance, j, dj)) return f;
+FeatureFactor ScanMatcher::plane(FeatureFactor f, Vec3f q, uint32_t j) const {
   const FeatureCloud& ref = reference_.cloud();
   const int scan = ring_of(ref, j);
   float best_l = params_.max_squared_distance, best_m = params_.max_squared_distance;

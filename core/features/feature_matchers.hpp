@@ -40,29 +40,20 @@ struct ScanMatchParams {
   bool fixed_forward_bound = false;
 };
 
-// Sharp points against the last less-sharp cloud: the nearest point j and the nearest point l on another
-// ring within the window give the line (j, l).
-class ScanEdgeMatcher final : public FeatureMatcher {
+// Scan-to-scan (C.1). kLine: sharp points against the last less-sharp cloud, the nearest point j and the
+// nearest point l on another ring within the window give the line (j, l). kPlane: flat points against the
+// last less-flat cloud, j, the nearest l on j's ring and m on another ring span the plane.
+class ScanMatcher final : public FeatureMatcher {
  public:
-  ScanEdgeMatcher(const FeatureCloud& queries, const ScanReference& reference, const ScanMatchParams& params);
+  ScanMatcher(FeatureFactorKind kind, const FeatureCloud& queries, const ScanReference& reference,
+              const ScanMatchParams& params);
   std::size_t size() const override { return queries_.size(); }
   FeatureFactor match(std::size_t i, const SweepPose& pose) const override;
 
  private:
-  const FeatureCloud& queries_;
-  const ScanReference& reference_;
-  ScanMatchParams params_;
-};
-
-// Flat points against the last less-flat cloud: j, the nearest l on j's ring and m on another ring span
-// the plane.
-class ScanPlaneMatcher final : public FeatureMatcher {
- public:
-  ScanPlaneMatcher(const FeatureCloud& queries, const ScanReference& reference, const ScanMatchParams& params);
-  std::size_t size() const override { return queries_.size(); }
-  FeatureFactor match(std::size_t i, const SweepPose& pose) const override;
-
- private:
+  FeatureFactor line(FeatureFactor f, Vec3f q, uint32_t j) const;
+  FeatureFactor plane(FeatureFactor f, Vec3f q, uint32_t j) const;
+  FeatureFactorKind kind_;
   const FeatureCloud& queries_;
   const ScanReference& reference_;
   ScanMatchParams params_;

@@ -14,7 +14,6 @@ namespace {
 
 constexpr std::size_t kWindow = 5;
 constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
-constexpr int kCellBits = 21;  // per axis in a packed voxel key
 
 // featureAssociation.cpp calculateSmoothness, in its order of operations.
 inline float curvature_at(const float* r, std::size_t i) {
@@ -206,46 +205,9 @@ void LegoFeatureExtractor::downsample(const SegmentedCloud& c, FeatureCloud& out
     }
     return;
   }
-  const float inv = 1.0f / p_.less_flat_leaf;
-  auto cell = [&](float v) {
-    const float k = std::floor(v) + float(1 << (kCellBits - 1));
-    if (!(k >= 0.0f && k < float(1 << kCellBits)))
-      throw InputError("less-flat leaf " + std::to_string(p_.less_flat_leaf) +
-                       " m is too small: a point lies more than 2^20 cells from the origin");
-    return uint64_t(k);
-  };
-  // Consecutive points of a row mostly share a cell: sum runs first, then merge the runs of each cell.
-  runs_.clear();
-  order_.clear();
-  for (const uint32_t i : less_flat_) {
-    const Vec3f& q = c.points[i];
-    const uint64_t key = cell(q.z * inv) << (2 * kCellBits) | cell(q.y * inv) << kCellBits | cell(q.x * inv);
-    if (runs_.empty() || order_.back().first != key) {
-      order_.emplace_back(key, uint32_t(runs_.size()));
-      runs_.push_back(Run{});
-    }
-    Run& run = runs_.back();
-    run.x += q.x;
-    run.y += q.y;
-    run.z += q.z;
-    run.ring += c.row[i];
-    run.s += c.s[i];
-    ++run.n;
-  }
-  std::sort(order_.begin(), order_.end());
-  for (std::size_t k = 0; k < order_.size();) {
-    Run sum;
-    std::size_t m = k;
-    for (; m < order_.size() && order_[m].first == order_[k].first; ++m) {
-      const Run& run = runs_[order_[m].second];
-      sum.x += run.x, sum.y += run.y, sum.z += run.z, sum.ring += run.ring, sum.s += run.s, sum.n += run.n;
-    }
-    const double w = 1.0 / double(sum.n);
-    out.points.push_back(Vec3f{float(sum.x * w), float(sum.y * w), float(sum.z * w)});
-    out.ring.push_back(float(sum.ring * w));
-    out.s.push_back(float(sum.s * w));
-    k = m;
-  }
+  grid_.begin(p_.less_flat_leaf, "a row");
+  for (const uint32_t i : less_flat_) grid_.add(c.points[i], float(c.row[i]), c.s[i]);
+  grid_.emit(out);
 }
 
 LegoFeatures extract_lego_features(const SegmentedCloud& cloud, const LegoFeatureParams& params) {

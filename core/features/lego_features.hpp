@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/features/feature_extraction.hpp"
+#include "core/features/leaf_grid.hpp"
 #include "core/features/range_image.hpp"
 
 namespace canyon::features {
@@ -67,12 +68,7 @@ class LegoFeatureExtractor {
   std::vector<uint8_t> rejected_, picked_, label_;
   std::vector<uint64_t> cand_;
   std::vector<uint32_t> less_flat_;
-  struct Run {
-    double x = 0, y = 0, z = 0, ring = 0, s = 0;
-    std::size_t n = 0;
-  };
-  std::vector<Run> runs_;
-  std::vector<std::pair<uint64_t, uint32_t>> order_;
+  LeafGrid grid_;
 };
 
 LegoFeatures extract_lego_features(const SegmentedCloud& cloud, const LegoFeatureParams& params = {});

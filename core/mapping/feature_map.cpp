@@ -21,19 +21,8 @@
 namespace canyon::mapping {
 namespace {
 
-// The 64-bit finaliser of MurmurHash3, as cpu/voxel_map.hpp (core cannot include the CPU backend).
-struct KeyHash {
-  std::size_t operator()(uint64_t k) const {
-    k ^= k >> 33;
-    k *= 0xff51afd7ed558ccdULL;
-    k ^= k >> 33;
-    k *= 0xc4ceb9fe1a85ec53ULL;
-    k ^= k >> 33;
-    return std::size_t(k);
-  }
-};
 template <typename V>
-using KeyMap = tsl::robin_map<uint64_t, V, KeyHash>;
+using KeyMap = tsl::robin_map<uint64_t, V, VoxelKeyHash>;
 
 struct Entry {
   float x, y, z;

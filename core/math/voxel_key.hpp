@@ -3,6 +3,7 @@
 // by key gives every backend the same voxel order, and it is a bijection for |coordinate| < 2^20 voxels
 // (262 km at a 0.25 m leaf).
 #include <math.h>
+#include <stddef.h>
 #include <stdint.h>
 
 #include "core/math/vec.hpp"
@@ -80,5 +81,19 @@ inline NeighborOffsets make_neighbor_offsets(int count, int first = 0) {
   for (int i = first; i < count; ++i) n.offset[i - first] = voxel_neighbor_offset(i);
   return n;
 }
+
+// For hash maps of voxel keys. std::hash of an integer is the identity, and robin_map takes its low bits:
+// for packed voxel keys those are the z coordinate alone. A 64-bit finaliser (MurmurHash3's fmix64) spreads
+// every coordinate over the table.
+struct VoxelKeyHash {
+  size_t operator()(uint64_t k) const {
+    k ^= k >> 33;
+    k *= 0xff51afd7ed558ccdULL;
+    k ^= k >> 33;
+    k *= 0xc4ceb9fe1a85ec53ULL;
+    k ^= k >> 33;
+    return size_t(k);
+  }
+};
 
 }  // namespace canyon

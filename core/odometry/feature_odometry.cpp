@@ -87,8 +87,8 @@ FeatureOdometry::Odometry FeatureOdometry::scan_to_scan(features::FeatureSet& f,
                       std::to_string(variant_.min_last_surfaces) + "); kept the prediction";
     return out;
   }
-  const features::ScanEdgeMatcher edges(f.sharp, *last_corners_, variant_.scan_match);
-  const features::ScanPlaneMatcher planes(f.flat, *last_surfaces_, variant_.scan_match);
+  const features::ScanMatcher edges(FeatureFactorKind::kLine, f.sharp, *last_corners_, variant_.scan_match);
+  const features::ScanMatcher planes(FeatureFactorKind::kPlane, f.flat, *last_surfaces_, variant_.scan_match);
   if (variant_.two_step_odometry) {
     // LeGO-LOAM: the ground's planes fix roll, pitch and z, then the edges yaw, x and y.
     FeatureSolverParams ground = variant_.odometry, edge = variant_.odometry;
