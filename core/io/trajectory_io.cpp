@@ -119,6 +119,15 @@ Trajectory read_tum(const std::filesystem::path& file, const std::string& text) 
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
     pose.linear() = q.toRotationMatrix();
     pose.translation() = Eigen::Vector3d(v[1], v[2], v[3]);
+    // Association by stamp and RPE's pairs assume time runs forward: a stamp before the previous one is a
+    // broken file (concatenated runs, a clock reset), not something to evaluate silently. Equal stamps are
+    // kept, as evo keeps them: the TUM benchmark's own ground truth repeats some.
+    if (!trajectory.stamps.empty() && v[0] < trajectory.stamps.back()) {
+      char text[160];
+      std::snprintf(text, sizeof text, "stamp %.9f is before the previous pose's %.9f (time runs backwards)",
+                    v[0], trajectory.stamps.back());
+      fail_line(file, line, text);
+    }
     trajectory.push_back(v[0], pose);
   });
   return trajectory;

@@ -91,6 +91,12 @@ TEST(TrajectoryIo, MalformedLinesNameTheLine) {
                      "line 1: the quaternion has zero length");
   test::write_file(dir / "n.txt", "1.0 nan 0 0 0 0 0 1\n");
   EXPECT_INPUT_ERROR([&] { read_trajectory(dir / "n.txt", TrajectoryFormat::kTum); }, "n.txt", "line 1: non-finite");
+  test::write_file(dir / "m.txt", "0.0 0 0 0 0 0 0 1\n0.2 1 0 0 0 0 0 1\n0.1 2 0 0 0 0 0 1\n");
+  EXPECT_INPUT_ERROR([&] { read_trajectory(dir / "m.txt", TrajectoryFormat::kTum); }, "m.txt",
+                     "line 3: stamp 0.100000000 is before the previous pose's 0.200000000");
+  // Equal stamps are kept, as evo keeps them (the TUM ground truth fr2_desk repeats some).
+  test::write_file(dir / "d.txt", "0.0 0 0 0 0 0 0 1\n0.1 1 0 0 0 0 0 1\n0.1 2 0 0 0 0 0 1\n");
+  EXPECT_EQ(read_trajectory(dir / "d.txt", TrajectoryFormat::kTum).size(), 3u);
   test::write_file(dir / "e.txt", "# nothing\n");
   EXPECT_INPUT_ERROR([&] { read_trajectory(dir / "e.txt", TrajectoryFormat::kTum); }, "e.txt", "no poses");
   EXPECT_INPUT_ERROR([&] { read_trajectory(dir / "absent.txt", TrajectoryFormat::kKitti); }, "absent.txt",
