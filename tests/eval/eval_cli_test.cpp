@@ -88,5 +88,23 @@ TEST(EvalCli, UnusableFrameDeltasAreErrorsNamingTheDelta) {
   EXPECT_NE(nan.output.find("--delta nan"), std::string::npos) << nan.output;
 }
 
+// Numeric flags out of range are refused by the command line (CLI11's exit codes, 100 and up) with the
+// flag and the value, before any file is read.
+TEST(EvalCli, OutOfRangeAssociationAndAlignmentFlagsAreRefused) {
+  CANYON_REQUIRE_BINARY();
+  const auto dir = test::temp_dir("eval_cli_flags");
+  std::ofstream(dir / "poses.txt") << "0.0 0 0 0 0 0 0 1\n0.1 1 0 0 0 0 0 1\n0.2 2 1 0 0 0 0 1\n";
+  const std::string files =
+      " --format tum --ref " + (dir / "poses.txt").string() + " --est " + (dir / "poses.txt").string();
+  for (const auto& [flags, message] : {std::pair<std::string, std::string>{"--t-max-diff -1", "--t-max-diff: must be 0 s or more"},
+                                       {"--t-offset nan", "--t-offset: must be a finite number"},
+                                       {"--align se3 --n-to-align -3", "--n-to-align: must be a whole number"}}) {
+    const CommandRun r = run_canyon("eval ape" + files + " " + flags, true);
+    EXPECT_GE(r.exit_code, 100) << flags << ": " << r.output;
+    EXPECT_NE(r.output.find(message), std::string::npos) << flags << ": " << r.output;
+  }
+  EXPECT_EQ(run_canyon("eval ape" + files + " --t-max-diff 0.02 --t-offset 0").exit_code, 0);
+}
+
 }  // namespace
 }  // namespace canyon

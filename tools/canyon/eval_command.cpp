@@ -19,6 +19,7 @@
 #include "core/io/trajectory_io.hpp"
 #include "core/types/error.hpp"
 #include "tools/canyon/commands.hpp"
+#include "tools/canyon/pipeline_options.hpp"
 
 namespace canyon::cli {
 namespace {
@@ -318,6 +319,18 @@ std::vector<std::string> names_of(const std::map<std::string, T>& choices) {
   return names;
 }
 
+// A number of seconds: finite, and with non_negative at least 0 (a stamp tolerance).
+CLI::Validator seconds_validator(bool non_negative) {
+  return CLI::Validator(
+      [non_negative](std::string& v) {
+        double x = 0;
+        if (!CLI::detail::lexical_cast(v, x) || !std::isfinite(x)) return "must be a finite number of seconds, not " + v;
+        if (non_negative && x < 0) return "must be 0 s or more, not " + v;
+        return std::string();
+      },
+      "SECONDS");
+}
+
 template <typename T>
 void add_choice(CLI::App& sub, const char* flag, std::string& value, const std::map<std::string, T>& choices,
                 const char* help) {
@@ -341,11 +354,14 @@ Command add_eval_command(CLI::App& app) {
   sub->add_flag("--pairs-from-reference", flags->pairs_from_reference,
                 "RPE: pick the pairs on the reference rather than the estimate");
   add_choice(*sub, "--align", flags->align, kAlignModes, "Align the estimate to the reference first");
-  sub->add_option("--n-to-align", flags->n_to_align, "Fit the alignment on the first N poses only");
+  sub->add_option("--n-to-align", flags->n_to_align, "Fit the alignment on the first N poses only")
+      ->check(count_validator());
   add_choice(*sub, "--relation", flags->relation, kRelations, "What the pose error measures");
   sub->add_option("--t-max-diff", flags->association.max_diff, "TUM: largest stamp difference of a match [s]")
+      ->check(seconds_validator(true))
       ->capture_default_str();
   sub->add_option("--t-offset", flags->association.offset, "TUM: offset added to the estimate's stamps [s]")
+      ->check(seconds_validator(false))
       ->capture_default_str();
   sub->add_option("--calib", flags->calibration_path,
                   "KITTI calibration Tr (velodyne to camera 0): move a camera-frame reference into the LiDAR frame");
