@@ -8,6 +8,10 @@
 namespace canyon {
 namespace {
 
+// The free block of the 6x6 system, at most 6x6: on the stack, as the solve runs every iteration.
+using FreeMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6>;
+using FreeVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1>;
+
 constexpr double kDegPerRad = 180.0 / M_PI;
 
 std::size_t count_factors(const std::vector<FeatureFactor>& factors) {
@@ -18,9 +22,9 @@ std::size_t count_factors(const std::vector<FeatureFactor>& factors) {
 
 // loam_velodyne's degeneracy handling: the projection onto the eigenvectors of H whose eigenvalues reach
 // the threshold (its matP = V^-1 V2 with the weak rows of V zeroed).
-Eigen::MatrixXd strong_directions(const Eigen::MatrixXd& H, double threshold) {
-  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(H);
-  Eigen::MatrixXd P = Eigen::MatrixXd::Zero(H.rows(), H.cols());
+FreeMatrix strong_directions(const FreeMatrix& H, double threshold) {
+  const Eigen::SelfAdjointEigenSolver<FreeMatrix> eig(H);
+  FreeMatrix P = FreeMatrix::Zero(H.rows(), H.cols());
   for (int k = 0; k < int(H.rows()); ++k) {
     if (eig.eigenvalues()(k) >= threshold) P += eig.eigenvectors().col(k) * eig.eigenvectors().col(k).transpose();
   }
@@ -51,7 +55,7 @@ RegistrationResult align_features(Backend& backend, const std::vector<const Feat
   std::vector<std::vector<FeatureFactor>> factors(matchers.size());
   const std::vector<int> dof = free_indices(params.free);
   const int m = int(dof.size());
-  Eigen::MatrixXd projection = Eigen::MatrixXd::Identity(m, m);
+  FreeMatrix projection = FreeMatrix::Identity(m, m);
   LinearSystem6 system;
   clear(system);
   const int reassociate = params.reassociate_every > 0 ? params.reassociate_every : 1;
@@ -82,14 +86,14 @@ RegistrationResult align_features(Backend& backend, const std::vector<const Feat
     // The free block of the system: H_ff dx_f = -b_f.
     const Matrix6d H6 = to_matrix(system);
     const Vector6d b6 = to_vector(system);
-    Eigen::MatrixXd H(m, m);
-    Eigen::VectorXd b(m);
+    FreeMatrix H(m, m);
+    FreeVector b(m);
     for (int i = 0; i < m; ++i) {
       b(i) = b6(dof[std::size_t(i)]);
       for (int j = 0; j < m; ++j) H(i, j) = H6(dof[std::size_t(i)], dof[std::size_t(j)]);
     }
     if (iteration == 0 && params.degeneracy_threshold > 0) projection = strong_directions(H, params.degeneracy_threshold);
-    const Eigen::VectorXd step = params.step_scale * (projection * H.ldlt().solve(-b));
+    const FreeVector step = params.step_scale * (projection * H.ldlt().solve(-b));
     Vector6d dx = Vector6d::Zero();
     for (int i = 0; i < m; ++i) dx(dof[std::size_t(i)]) = step(i);
     if (!dx.allFinite()) {
