@@ -20,4 +20,6 @@ target_sources(canyon_core PRIVATE
   scan_io.cpp
   trajectory_io.cpp
   sequence.cpp
+  topic_choice.cpp
+  recording.cpp
 )

@@ -33,7 +33,40 @@ std::vector<Out> decode_integer_column(const ColumnView& c, std::size_t n, Scala
   return out;
 }
 
+template <typename T>
+void keep_marked(std::vector<T>& values, const std::vector<uint8_t>& keep) {
+  if (values.empty()) return;
+  std::size_t out = 0;
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    if (keep[i]) values[out++] = values[i];
+  }
+  values.resize(out);
+}
+
 }  // namespace
+
+// Compacted in place: a copy would be fresh memory again (see scratch.hpp).
+void drop_unusable_points(PointCloud& cloud, ScanReadReport& report) {
+  std::vector<uint8_t> keep(cloud.size(), 1);
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    const Vec3f& p = cloud.points[i];
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
+      ++report.dropped_nonfinite;
+      keep[i] = 0;
+    } else if (p.x == 0.0f && p.y == 0.0f && p.z == 0.0f) {
+      ++report.dropped_zero;
+      keep[i] = 0;
+    }
+  }
+  if (report.dropped_nonfinite + report.dropped_zero == 0) return;
+  keep_marked(cloud.points, keep);
+  keep_marked(cloud.intensity, keep);
+  keep_marked(cloud.ring, keep);
+  keep_marked(cloud.time, keep);
+  keep_marked(cloud.label, keep);
+  keep_marked(cloud.moving, keep);
+  keep_marked(cloud.covariances, keep);
+}
 
 PointCloud assemble_cloud(const std::vector<FieldSpec>& fields, const std::vector<ColumnView>& columns, std::size_t n,
                           bool big_endian, const std::filesystem::path& file, ScanReadReport& report) {

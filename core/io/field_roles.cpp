@@ -20,7 +20,7 @@ const std::vector<RoleNames>& role_names() {
       {FieldRole::kY, {"y"}},
       {FieldRole::kZ, {"z"}},
       {FieldRole::kIntensity, {"intensity", "scalar_intensity", "i"}},  // scalar_intensity: CloudCompare's PLY
-      {FieldRole::kRing, {"ring"}},
+      {FieldRole::kRing, {"ring", "channel", "line"}},  // channel: Hesai, Livox; line: Livox CustomMsg
       {FieldRole::kTime, {"time", "t", "offset_time", "timestamp", "time_stamp"}},
       {FieldRole::kLabel, {"label"}},
       {FieldRole::kMoving, {"moving"}},

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/io/detail/cloud_assembly.hpp"
 #include "core/io/detail/file_bytes.hpp"
 #include "core/io/detail/scan_formats.hpp"
 #include "core/io/detail/scratch.hpp"
@@ -24,40 +25,6 @@ ScanFormat format_of(const std::filesystem::path& path) {
   throw_file_error(path, "unknown scan extension '" + path.extension().string() + "' (expected .pcd, .ply or .bin)");
 }
 
-template <typename T>
-void keep_marked(std::vector<T>& values, const std::vector<uint8_t>& keep) {
-  if (values.empty()) return;
-  std::size_t out = 0;
-  for (std::size_t i = 0; i < values.size(); ++i) {
-    if (keep[i]) values[out++] = values[i];
-  }
-  values.resize(out);
-}
-
-// Registration cannot use points without a position, and (0, 0, 0) is what drivers emit for "no return".
-// Compacted in place: a copy would be fresh memory again (see scratch.hpp).
-void drop_unusable_points(PointCloud& cloud, ScanReadReport& report) {
-  std::vector<uint8_t> keep(cloud.size(), 1);
-  for (std::size_t i = 0; i < cloud.size(); ++i) {
-    const Vec3f& p = cloud.points[i];
-    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
-      ++report.dropped_nonfinite;
-      keep[i] = 0;
-    } else if (p.x == 0.0f && p.y == 0.0f && p.z == 0.0f) {
-      ++report.dropped_zero;
-      keep[i] = 0;
-    }
-  }
-  if (report.dropped_nonfinite + report.dropped_zero == 0) return;
-  keep_marked(cloud.points, keep);
-  keep_marked(cloud.intensity, keep);
-  keep_marked(cloud.ring, keep);
-  keep_marked(cloud.time, keep);
-  keep_marked(cloud.label, keep);
-  keep_marked(cloud.moving, keep);
-  keep_marked(cloud.covariances, keep);
-}
-
 }  // namespace
 
 PointCloud read_scan(const std::filesystem::path& path, ScanReadReport* report) {
@@ -74,7 +41,7 @@ PointCloud read_scan(const std::filesystem::path& path, ScanReadReport* report) 
     case ScanFormat::kKittiBin: cloud = io_detail::read_kitti_bin(path, bytes, local); break;
   }
   local.points_in_file = cloud.size();
-  drop_unusable_points(cloud, local);
+  io_detail::drop_unusable_points(cloud, local);
   if (report != nullptr) *report = local;
   return cloud;
 }

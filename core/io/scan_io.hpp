@@ -2,8 +2,9 @@
 // Reading and writing one scan. The format follows the file extension: .pcd (ascii, binary,
 // binary_compressed), .ply (ascii, binary little and big endian), .bin (KITTI: float32 x y z intensity).
 //
-// Fields read, of any scalar type: x y z; intensity (or scalar_intensity, i); ring; per-point time (time, t,
-// offset_time, timestamp or time_stamp: float fields are seconds, integer fields nanoseconds); label; moving.
+// Fields read, of any scalar type: x y z; intensity (or scalar_intensity, i); ring (or channel, line); per-point
+// time (time, t, offset_time, timestamp or time_stamp: float fields are seconds, integer fields nanoseconds);
+// label; moving.
 // Other fields, PCL's `_` padding and multi-element fields included, are skipped. Writers store x y z and every
 // attribute present, as F4 (U2 ring, U1 label and moving), and are deterministic: identical clouds give
 // identical bytes.

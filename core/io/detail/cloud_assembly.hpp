@@ -25,4 +25,8 @@ PointCloud assemble_cloud(const std::vector<FieldSpec>& fields, const std::vecto
 PointCloud assemble_interleaved(const std::vector<FieldSpec>& fields, const uint8_t* data, std::size_t n,
                                 bool big_endian, const std::filesystem::path& file, ScanReadReport& report);
 
+// Registration cannot use points without a position, and (0, 0, 0) is what drivers emit for "no return":
+// both are dropped, every attribute with them, and counted in the report.
+void drop_unusable_points(PointCloud& cloud, ScanReadReport& report);
+
 }  // namespace canyon::io_detail
