@@ -32,6 +32,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(tsl-robin-map REQUIRED)
 find_package(liblzf REQUIRED)
 find_package(Threads REQUIRED)
+include(cmake/recording_libraries.cmake)
 
 set(CANYON_HAVE_CUDA OFF)
 if(NOT CANYON_CUDA STREQUAL "OFF")
@@ -93,4 +94,4 @@ configure_package_config_file(cmake/canyonConfig.cmake.in ${CMAKE_CURRENT_BINARY
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/canyonConfigVersion.cmake COMPATIBILITY SameMajorVersion)
 install(EXPORT canyonTargets NAMESPACE canyon:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/canyon)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/canyonConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/canyonConfigVersion.cmake
-        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/canyon)
+              cmake/recording_libraries.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/canyon)

@@ -23,3 +23,6 @@ target_sources(canyon_core PRIVATE
   topic_choice.cpp
   recording.cpp
 )
+# The recording readers' libraries stay private: canyon's headers never include theirs.
+target_link_libraries(canyon_core PRIVATE canyon::rosbag canyon::pcap canyon::zstd canyon::lz4 BZip2::BZip2 ZLIB::ZLIB
+                      SQLite::SQLite3 yaml-cpp)
