@@ -15,17 +15,21 @@ add_library(canyon::lz4 ALIAS PkgConfig::CANYON_LZ4)
 add_library(canyon::pcap ALIAS PkgConfig::CANYON_PCAP)
 
 # rosbag_storage ships a catkin-style package file that expects a catkin workspace, so it is found by hand:
-# its headers include pluginlib's and class_loader's, which Debian installs one level down.
-find_path(CANYON_ROSBAG_INCLUDE rosbag/bag.h REQUIRED)
-find_path(CANYON_PLUGINLIB_INCLUDE pluginlib/class_loader.hpp PATH_SUFFIXES pluginlib REQUIRED)
-find_path(CANYON_CLASS_LOADER_INCLUDE class_loader/multi_library_class_loader.hpp PATH_SUFFIXES class_loader REQUIRED)
+# its headers include pluginlib's and the ROS 2 utility headers it uses, which Debian installs one level down.
+set(canyon_rosbag_includes "")
+foreach(header rosbag/bag.h pluginlib/class_loader.hpp class_loader/multi_library_class_loader.hpp
+               rcpputils/shared_library.hpp rcutils/types.h ament_index_cpp/get_package_prefix.hpp)
+  string(REGEX REPLACE "[/.]" "_" var "${header}")
+  string(REGEX REPLACE "/.*" "" suffix "${header}")
+  find_path(CANYON_INCLUDE_${var} ${header} PATH_SUFFIXES ${suffix} REQUIRED)
+  list(APPEND canyon_rosbag_includes ${CANYON_INCLUDE_${var}})
+endforeach()
 set(canyon_rosbag_libraries "")
 foreach(lib rosbag_storage roscpp_serialization roslz4 rostime cpp_common console_bridge boost_filesystem)
   find_library(CANYON_LIB_${lib} ${lib} REQUIRED)
   list(APPEND canyon_rosbag_libraries ${CANYON_LIB_${lib}})
 endforeach()
 add_library(canyon_rosbag INTERFACE IMPORTED)
-target_include_directories(canyon_rosbag SYSTEM INTERFACE ${CANYON_ROSBAG_INCLUDE} ${CANYON_PLUGINLIB_INCLUDE}
-                           ${CANYON_CLASS_LOADER_INCLUDE})
+target_include_directories(canyon_rosbag SYSTEM INTERFACE ${canyon_rosbag_includes})
 target_link_libraries(canyon_rosbag INTERFACE ${canyon_rosbag_libraries})
 add_library(canyon::rosbag ALIAS canyon_rosbag)

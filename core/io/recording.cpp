@@ -26,6 +26,8 @@ struct Format {
 
 const std::vector<Format>& formats() {
   static const std::vector<Format> table = {
+      {[](const fs::path& p) { return lower_extension(p) == ".bag"; }, io_detail::open_ros1_bag,
+       io_detail::inspect_ros1_bag},
   };
   return table;
 }

@@ -13,3 +13,10 @@ target_link_libraries(test_sequence_io PRIVATE canyon_io_test_fixtures)
 
 canyon_test(test_trajectory_io test_trajectory_io.cpp)
 target_link_libraries(test_trajectory_io PRIVATE canyon_io_test_fixtures)
+
+# ROS 1 bags: the real ones in $CANYON_DATA, and unusual layouts written at test time by Debian's python3-rosbag.
+find_program(CANYON_DEBIAN_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+canyon_test(test_ros1_bags test_ros1_bags.cpp)
+target_link_libraries(test_ros1_bags PRIVATE canyon_io_test_fixtures)
+target_compile_definitions(test_ros1_bags PRIVATE CANYON_DEBIAN_PYTHON="${CANYON_DEBIAN_PYTHON}"
+                           CANYON_ROS1_FIXTURE_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/fixtures/make_ros1_bags.py")

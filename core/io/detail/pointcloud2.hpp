@@ -40,6 +40,9 @@ struct PointCloud2Msg {
 PointCloud2Msg parse_ros1_pointcloud2(std::string_view message, const std::string& where);
 PointCloud2Msg parse_cdr_pointcloud2(std::string_view message, const std::string& where);
 
+// "x:F4@0 y:F4@4 ... ring:U2@16 time:F4@18": the layout as `canyon inspect` prints it.
+std::string describe_fields(const PointCloud2Msg& msg);
+
 // Every point of the cloud (Recording::read drops the unusable ones). Per-point times under any of the
 // drivers' names become seconds from the message stamp: relative times stay as they are (float seconds,
 // integer nanoseconds), absolute ones (clock readings) have the stamp subtracted. Throws InputError naming

@@ -1,0 +1,68 @@
+// An indexed ROS 1 bag through Debian's rosbag_storage, which reads the index at the end of the file and
+// then one chunk per message read.
+#include <rosbag/bag.h>
+#include <rosbag/view.h>
+#include <ros/serialization.h>
+
+#include <map>
+
+#include "core/io/detail/file_bytes.hpp"
+#include "core/io/recordings/ros1_messages.hpp"
+
+namespace canyon::io_detail {
+namespace {
+
+class LibraryMessages final : public Ros1Messages {
+ public:
+  explicit LibraryMessages(const std::filesystem::path& path) : path_(path) {
+    try {
+      bag_.open(path.string(), rosbag::bagmode::Read);
+      rosbag::View all(bag_);
+      std::map<std::string, BagTopic> by_name;
+      for (const rosbag::ConnectionInfo* c : all.getConnections()) by_name[c->topic] = {c->topic, c->datatype, 0};
+      for (const rosbag::MessageInstance& m : all) ++by_name[m.getTopic()].messages;
+      for (auto& [name, topic] : by_name) topics_.push_back(topic);
+    } catch (const rosbag::BagException& e) {
+      throw_file_error(path, std::string("rosbag_storage cannot read it: ") + e.what());
+    }
+  }
+
+  std::vector<BagTopic> topics() const override { return topics_; }
+
+  void select(const std::string& topic) override {
+    messages_.clear();
+    try {
+      rosbag::View view(bag_, rosbag::TopicQuery(topic));
+      for (const rosbag::MessageInstance& m : view) messages_.push_back(m);
+    } catch (const rosbag::BagException& e) {
+      throw_file_error(path_, "topic " + topic + ": " + e.what());
+    }
+  }
+
+  std::size_t size() const override { return messages_.size(); }
+  double record_time(std::size_t i) const override { return messages_[i].getTime().toSec(); }
+
+  void read(std::size_t i, std::string& out) override {
+    try {
+      out.resize(messages_[i].size());
+      ros::serialization::OStream stream(reinterpret_cast<uint8_t*>(out.data()), static_cast<uint32_t>(out.size()));
+      messages_[i].write(stream);
+    } catch (const std::exception& e) {  // rosbag::BagException, ros::serialization::StreamOverrunException
+      throw_file_error(path_, "message " + std::to_string(i) + ": " + e.what());
+    }
+  }
+
+ private:
+  std::filesystem::path path_;
+  rosbag::Bag bag_;
+  std::vector<BagTopic> topics_;
+  std::vector<rosbag::MessageInstance> messages_;
+};
+
+}  // namespace
+
+std::unique_ptr<Ros1Messages> open_indexed_bag(const std::filesystem::path& path) {
+  return std::make_unique<LibraryMessages>(path);
+}
+
+}  // namespace canyon::io_detail
