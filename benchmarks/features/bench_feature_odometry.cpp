@@ -71,7 +71,7 @@ StageSamples run_sequence(const std::string& method, const Sequence& seq) {
   params.method = method;
   Odometry odometry(backend, params);
   StageSamples s;
-  for (std::size_t k = 0; k < seq.scans.size(); ++k) add(s, odometry.add_frame(read_scan(seq.scans[k]), seq.stamps[k]));
+  for (std::size_t k = 0; k < seq.size(); ++k) add(s, odometry.add_frame(seq.read(k), seq.stamps[k]));
   return s;
 }
 

@@ -51,7 +51,7 @@ const Format& require_format(const fs::path& path) {
 
 PointCloud Recording::read(std::size_t i, ScanReadReport* report) const {
   if (i >= size()) {
-    io_detail::throw_file_error(path_, "frame " + std::to_string(i) + " asked of " + std::to_string(size()));
+    io_detail::throw_file_error(path_, "no frame " + std::to_string(i) + ": the recording holds " + std::to_string(size()));
   }
   ScanReadReport local;
   PointCloud cloud;

@@ -8,6 +8,7 @@
 #include "core/io/detail/file_bytes.hpp"
 #include "core/io/detail/number_text.hpp"
 #include "core/io/detail/text_lines.hpp"
+#include "core/io/scan_io.hpp"
 #include "core/io/trajectory_io.hpp"
 #include "core/types/error.hpp"
 
@@ -185,7 +186,24 @@ bool natural_less(const std::string& a, const std::string& b) {
   return a < b;  // equal up to leading zeros: any fixed order will do
 }
 
-Sequence open_sequence(const std::filesystem::path& dir, double period) {
+PointCloud Sequence::read(std::size_t i, ScanReadReport* report) const {
+  return recording ? recording->read(i, report) : read_scan(scans.at(i), report);
+}
+
+std::string Sequence::frame_name(std::size_t i) const {
+  return recording ? recording->frame_name(i) : scans.at(i).string();
+}
+
+Sequence open_sequence(const std::filesystem::path& dir, double period, const RecordingOptions& recording) {
+  if (is_recording(dir)) {
+    Sequence seq;
+    seq.root = dir;
+    seq.recording = open_recording(dir, recording);
+    if (seq.recording->size() == 0) fail_sequence(dir, "the recording holds no scan");
+    seq.stamps = seq.recording->stamps();
+    seq.stamp_source = recording.record_stamps ? "record times" : "message stamps";
+    return seq;
+  }
   if (!fs::is_directory(dir)) fail_sequence(dir, "no such directory");
   if (!(period > 0.0) || !std::isfinite(period)) {
     fail_sequence(dir, "the period must be positive, got " + std::to_string(period));

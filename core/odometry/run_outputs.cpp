@@ -82,7 +82,7 @@ nlohmann::json make_summary(const RunDescription& d, const SequenceRun& run, con
   j["frames"] = run.frames.size();
   j["skipped_frames"] = nlohmann::json::array();
   for (const SkippedFrame& s : run.skipped) {
-    j["skipped_frames"].push_back({{"index", s.index}, {"file", s.file.string()}, {"reason", s.reason}});
+    j["skipped_frames"].push_back({{"index", s.index}, {"frame", s.frame}, {"reason", s.reason}});
   }
   j["dropped_points"] = run.dropped_points;
   j["wall_seconds"] = run.wall_seconds;

@@ -14,8 +14,8 @@ namespace canyon {
 // A scan that could not be read or registered (corrupt, empty, every point (0,0,0)); it has no pose.
 struct SkippedFrame {
   std::size_t index = 0;  // in the sequence
-  std::filesystem::path file;
-  std::string reason;  // the InputError, which names the file
+  std::string frame;      // the scan file, or the recording's message (Sequence::frame_name)
+  std::string reason;     // the InputError, which names the frame
 };
 
 struct SequenceRun {

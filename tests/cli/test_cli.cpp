@@ -201,7 +201,7 @@ TEST_F(Cli, UnusableScansAreSkippedAndListed) {
   ASSERT_EQ(s["skipped_frames"].size(), 3u) << s.dump(2);
   for (int k = 0; k < 3; ++k) {
     const nlohmann::json& skipped = s["skipped_frames"][k];
-    const std::string file = skipped["file"];
+    const std::string file = skipped["frame"];
     EXPECT_EQ(skipped["index"], k + 2);
     EXPECT_TRUE(contains(file, "00000" + std::to_string(k + 2) + ".pcd")) << file;
     EXPECT_TRUE(contains(r.output, "warning: skipped")) << r.output;

@@ -125,8 +125,8 @@ TEST(OdometryFailures, UnusableScansAreSkippedAndTheRunGoesOn) {
   EXPECT_EQ(reported, (std::vector<std::size_t>{2, 3, 4}));
   ASSERT_EQ(run.skipped.size(), 3u);
   for (const SkippedFrame& s : run.skipped) {
-    EXPECT_EQ(s.file, sequence.scans[s.index]);
-    EXPECT_NE(s.reason.find(s.file.string()), std::string::npos) << s.reason;
+    EXPECT_EQ(s.frame, sequence.scans[s.index].string());
+    EXPECT_NE(s.reason.find(s.frame), std::string::npos) << s.reason;
   }
   EXPECT_NE(run.skipped[1].reason.find("scan has 0 points"), std::string::npos) << run.skipped[1].reason;
   ASSERT_EQ(run.frames.size(), 3u);

@@ -71,7 +71,7 @@ BenchPlan make_plan(const PlanRequest& request) {
   if (request.sequences.empty()) throw InputError("no sequence given (--sequences DIR...)");
   for (const auto& s : request.sequences) {
     const std::filesystem::path dir = absolute_dir(s);
-    PlannedSequence p{dir.filename().string(), open_sequence(dir, request.period)};
+    PlannedSequence p{dir.filename().string(), open_sequence(dir, request.period, request.recording)};
     for (const auto& other : plan.sequences) {
       if (other.label == p.label) {
         throw InputError("two sequences are named '" + p.label + "' (" + other.sequence.root.string() + " and " +
@@ -100,7 +100,7 @@ nlohmann::json to_json(const BenchPlan& plan) {
   for (const auto& s : plan.sequences) {
     j["sequences"].push_back({{"label", s.label},
                               {"path", s.sequence.root.string()},
-                              {"scans", s.sequence.scans.size()},
+                              {"scans", s.sequence.size()},
                               {"ground_truth", s.sequence.ground_truth.has_value()}});
   }
   j["jobs"] = nlohmann::json::array();

@@ -13,7 +13,7 @@
 namespace canyon::bench {
 
 struct PlannedSequence {
-  std::string label;  // the directory's name: names the runs, tables and figures
+  std::string label;  // the directory's (or recording's) name: names the runs, tables and figures
   Sequence sequence;  // opened, so a malformed side file fails before hours of running
 };
 
@@ -40,6 +40,7 @@ struct PlanRequest {
   std::vector<std::string> backends = concrete_backend_names();
   std::vector<std::string> sequences;
   double period = 0.1;
+  RecordingOptions recording;  // for sequences that are bags or pcaps
   // Keep every backend asked for, available here or not: a cluster's nodes may have the GPU the
   // submitting machine lacks.
   bool assume_available = false;

@@ -42,13 +42,13 @@ ConsistencyScore consistency_score(const Sequence& sequence, const Trajectory& e
   const DownsampleParams source_params{kConsistencyLeaf, min_range, max_range};
   const DownsampleParams target_params{0.0f, min_range, max_range};
   ConsistencyScore score;
-  PointCloud previous = read_scan(sequence.scans[0]);
+  PointCloud previous = sequence.read(0);
   for (std::size_t k = 0; k + 1 < estimate.size(); ++k) {
-    const PointCloud next = read_scan(sequence.scans[k + 1]);
+    const PointCloud next = sequence.read(k + 1);
     const std::vector<Vec3f> target_points = filtered_points(*backend, previous, target_params);
     const std::vector<Vec3f> source_points = filtered_points(*backend, next, source_params);
     if (target_points.empty() || source_points.empty()) {
-      throw InputError(sequence.scans[target_points.empty() ? k : k + 1].string() + ": no point within range");
+      throw InputError(sequence.frame_name(target_points.empty() ? k : k + 1) + ": no point within range");
     }
     const KdTree tree(target_points);
     const Eigen::Isometry3d T_k_next = estimate.poses[k].inverse() * estimate.poses[k + 1];

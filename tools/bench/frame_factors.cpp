@@ -64,14 +64,14 @@ FactorsTable read_factors_csv(const std::filesystem::path& path) {
 }
 
 std::optional<std::vector<double>> moving_shares_from_scans(const Sequence& sequence, std::size_t frames) {
-  const std::size_t n = std::min(frames, sequence.scans.size());
+  const std::size_t n = std::min(frames, sequence.size());
   if (n == 0) return std::nullopt;
   std::vector<double> shares;
   for (std::size_t k = 0; k < n; ++k) {
-    const PointCloud scan = read_scan(sequence.scans[k]);
+    const PointCloud scan = sequence.read(k);
     if (!scan.has_moving()) {
       if (k == 0) return std::nullopt;
-      throw InputError(sequence.scans[k].string() + ": no moving flag, unlike the sequence's first scan");
+      throw InputError(sequence.frame_name(k) + ": no moving flag, unlike the sequence's first scan");
     }
     shares.push_back(share_of_moving(scan));
   }

@@ -114,7 +114,7 @@ std::vector<double> without_ground_truth(json& run, const Sequence& sequence, co
 }  // namespace
 
 json describe_sequence(const std::string& label, const Sequence& sequence, std::size_t frames) {
-  json j = {{"label", label},   {"path", sequence.root.string()}, {"scans", sequence.scans.size()},
+  json j = {{"label", label},   {"path", sequence.root.string()}, {"scans", sequence.size()},
             {"frames", frames}, {"ground_truth", false},          {"factors_source", nullptr}};
   const auto gt = ground_truth_of(sequence, frames);
   if (!gt) return j;

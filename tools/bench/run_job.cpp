@@ -7,7 +7,7 @@
 namespace canyon::bench {
 
 std::size_t job_frames(const BenchPlan& plan, const BenchJob& job, const JobSettings& settings) {
-  const std::size_t scans = plan.sequences[job.sequence].sequence.scans.size();
+  const std::size_t scans = plan.sequences[job.sequence].sequence.size();
   return settings.max_frames > 0 && settings.max_frames < scans ? settings.max_frames : scans;
 }
 

@@ -14,8 +14,8 @@ int main(int argc, char** argv) {
     auto backend = canyon::make_backend(canyon::BackendKind::kAuto);
     canyon::OdometryParams params;  // G-ICP, 0.25 m leaf, k = 10, 1 m correspondences
     canyon::Odometry odometry(*backend, params);
-    for (std::size_t i = 0; i < sequence.scans.size(); ++i) {
-      const canyon::FrameResult r = odometry.add_frame(canyon::read_scan(sequence.scans[i]), sequence.stamps[i]);
+    for (std::size_t i = 0; i < sequence.size(); ++i) {
+      const canyon::FrameResult r = odometry.add_frame(sequence.read(i), sequence.stamps[i]);
       const Eigen::Vector3d t = r.T_world_frame.translation();
       std::printf("%zu %.6f %.4f %.4f %.4f %d\n", r.index, r.stamp, t.x(), t.y(), t.z(), r.registration.iterations);
     }
