@@ -11,6 +11,8 @@ add_executable(canyon_cli
   canyon/simulate_command.cpp
   canyon/bench_command.cpp
   canyon/methods_command.cpp
+  canyon/inspect_command.cpp
+  canyon/recording_options.cpp
 )
 target_link_libraries(canyon_cli PRIVATE canyon canyon_sim canyon_bench CLI11::CLI11)
 set_target_properties(canyon_cli PROPERTIES OUTPUT_NAME canyon RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

@@ -16,6 +16,7 @@
 #include "tools/canyon/commands.hpp"
 #include "tools/canyon/pipeline_options.hpp"
 #include "tools/canyon/progress.hpp"
+#include "tools/canyon/recording_options.hpp"
 
 namespace canyon::cli {
 namespace {
@@ -113,9 +114,10 @@ void add_matrix_options(CLI::App& app, BenchOptions& o) {
   app.add_option("--backends", o.plan.backends, "cpu and/or cuda, comma-separated; unavailable ones are skipped")
       ->delimiter(',')
       ->capture_default_str();
-  app.add_option("--sequences", o.plan.sequences, "sequence directories")->expected(1, -1);
+  app.add_option("--sequences", o.plan.sequences, "sequence directories or recordings (bags, pcaps)")->expected(1, -1);
   app.add_option("--period", o.plan.period, "seconds between scans when neither times.txt nor file names give stamps")
       ->capture_default_str();
+  add_recording_options(app, o.plan.recording);
 }
 
 void add_report_options(CLI::App& app, BenchOptions& o) {

@@ -16,6 +16,7 @@ Command add_eval_command(CLI::App& app);
 Command add_simulate_command(CLI::App& app);
 Command add_bench_command(CLI::App& app);
 Command add_methods_command(CLI::App& app);
+Command add_inspect_command(CLI::App& app);
 
 // The registry as the Markdown table `canyon methods` prints and the README holds.
 std::string methods_markdown();

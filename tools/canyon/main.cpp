@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   add(canyon::cli::add_simulate_command);
   add(canyon::cli::add_bench_command);
   add(canyon::cli::add_methods_command);
+  add(canyon::cli::add_inspect_command);
 
   try {
     app.parse(argc, argv);

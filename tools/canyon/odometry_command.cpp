@@ -8,6 +8,7 @@
 #include "tools/canyon/commands.hpp"
 #include "tools/canyon/pipeline_options.hpp"
 #include "tools/canyon/progress.hpp"
+#include "tools/canyon/recording_options.hpp"
 
 namespace canyon::cli {
 namespace {
@@ -26,6 +27,7 @@ struct OdometryOptions {
   std::size_t max_frames = 0;
   bool strict = false;
   PipelineOptions pipeline;
+  RecordingOptions recording;
 };
 
 void print_table(const nlohmann::json& summary, const std::string& out) {
@@ -63,10 +65,11 @@ void print_table(const nlohmann::json& summary, const std::string& out) {
 
 int run(const OdometryOptions& o) {
   const OdometryParams params = resolve_params(o.pipeline);
-  const Sequence sequence = open_sequence(o.sequence, o.period);
+  const Sequence sequence = open_sequence(o.sequence, o.period, o.recording);
+  if (sequence.recording) print_recording_warnings(*sequence.recording, "odometry");
   auto backend = make_backend(o.pipeline);
   RunWriter writer(o.output);  // before the first frame: a folder that cannot be written fails now
-  const std::size_t n = o.max_frames && o.max_frames < sequence.scans.size() ? o.max_frames : sequence.scans.size();
+  const std::size_t n = o.max_frames && o.max_frames < sequence.size() ? o.max_frames : sequence.size();
   std::fprintf(stderr, "canyon odometry: %zu scans of %s, method %s, backend %s\n", n, o.sequence.c_str(),
                params.method.c_str(), backend->name().c_str());
   Progress progress("odometry", n);
@@ -96,7 +99,10 @@ int run(const OdometryOptions& o) {
 Command add_odometry_command(CLI::App& app) {
   auto o = std::make_shared<OdometryOptions>();
   CLI::App* sub = app.add_subcommand("odometry", "run LiDAR odometry over a sequence directory");
-  sub->add_option("sequence", o->sequence, "directory of scans (.pcd, .ply or KITTI .bin)")->required();
+  sub->add_option("sequence", o->sequence,
+                  "directory of scans (.pcd, .ply or KITTI .bin), or a recording (.bag, .mcap, .db3, rosbag2 "
+                  "directory, Velodyne .pcap)")
+      ->required();
   sub->add_option("-o,--output", o->output, "output directory")->required();
   sub->add_option("--period", o->period, "seconds between scans when neither times.txt nor file names give stamps")
       ->capture_default_str();
@@ -104,6 +110,7 @@ Command add_odometry_command(CLI::App& app) {
   sub->add_flag("--strict", o->strict, "stop at a scan that cannot be read or registered instead of skipping it");
   sub->footer(kExitCodes);
   add_pipeline_options(*sub, o->pipeline);
+  add_recording_options(*sub, o->recording);
   return [o] { return run(*o); };
 }
 
