@@ -11,3 +11,6 @@ add_test(NAME install_and_build_example
 add_test(NAME make_example_sequence COMMAND make_test_sequence ${CMAKE_CURRENT_BINARY_DIR}/example_sequence 4)
 set_tests_properties(make_example_sequence PROPERTIES FIXTURES_SETUP example_sequence)
 set_tests_properties(install_and_build_example PROPERTIES FIXTURES_REQUIRED example_sequence TIMEOUT 600)
+
+canyon_test(test_cli_recordings test_cli_recordings.cpp)
+add_dependencies(test_cli_recordings canyon_cli)

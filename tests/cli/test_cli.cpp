@@ -1,16 +1,14 @@
 // The canyon program end to end: odometry on a generated sequence with ground truth, register, and clear
 // errors (non-zero exit, the file named) for bad input.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <array>
-#include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "core/io/scan_io.hpp"
 #include "core/io/trajectory_io.hpp"
 #include "core/registration/methods.hpp"
+#include "tests/cli/cli_runner.hpp"
 #include "tests/support/synthetic_sequence.hpp"
 #include "tools/backends/backend_factory.hpp"
 #include "tests/support/test_data.hpp"
@@ -28,36 +26,17 @@ std::string readme_methods_table() {
   return text.substr(a + begin.size(), b - a - begin.size());
 }
 
-struct Result {
-  int status;          // as pclose returns it
-  std::string output;  // stdout and stderr
-  int exit_code() const { return WIFEXITED(status) ? WEXITSTATUS(status) : -1; }
-};
+using Result = test::CliResult;
+using test::Cli;
+using test::contains;
 
-Result run(const std::string& args) {
-  const std::string cmd = (test::bin_dir() / "canyon").string() + " " + args + " 2>&1";
-  Result r{0, ""};
-  FILE* p = popen(cmd.c_str(), "r");
-  std::array<char, 4096> buf;
-  while (p && fgets(buf.data(), buf.size(), p)) r.output += buf.data();
-  r.status = p ? pclose(p) : -1;
-  return r;
-}
-
-bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+Result run(const std::string& args) { return test::run_canyon(args); }
 
 std::filesystem::path make_sequence(int frames) {
   const auto dir = test::temp_dir("cli_seq");
   test::write_street_sequence(dir, frames);
   return dir;
 }
-
-class Cli : public testing::Test {
- protected:
-  void SetUp() override {
-    if (!std::filesystem::exists(test::bin_dir() / "canyon")) GTEST_SKIP() << "canyon binary not built";
-  }
-};
 
 TEST_F(Cli, TheReadmeListsTheRegisteredMethods) {
   const Result r = run("methods");
