@@ -9,6 +9,7 @@
 // sensor_msgs/PointCloud2 messages in any field layout; see core/io/detail/pointcloud2.hpp.
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -24,6 +25,8 @@ struct RecordingOptions {
   bool record_stamps = false;  // bags: stamps from the record (receive) time instead of the message header
   std::string velodyne_model;  // pcap: empty detects it from the data; else "hdl32e", "vlp16" or "vlp32c"
   double cut_azimuth_deg = 0.0;  // pcap: a frame starts where the azimuth passes this angle (0: where it wraps)
+  // Called while opening indexes the frames (a pass over a long recording takes a while): done of total messages.
+  std::function<void(std::size_t done, std::size_t total)> on_index;
 };
 
 // What a recording holds, for `canyon inspect`: every topic (or the sensor stream of a pcap), not only the one

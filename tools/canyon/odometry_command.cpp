@@ -65,7 +65,9 @@ void print_table(const nlohmann::json& summary, const std::string& out) {
 
 int run(const OdometryOptions& o) {
   const OdometryParams params = resolve_params(o.pipeline);
-  const Sequence sequence = open_sequence(o.sequence, o.period, o.recording);
+  RecordingOptions recording = o.recording;
+  show_index_progress(recording, "canyon odometry: indexing " + o.sequence);
+  const Sequence sequence = open_sequence(o.sequence, o.period, recording);
   if (sequence.recording) print_recording_warnings(*sequence.recording, "odometry");
   auto backend = make_backend(o.pipeline);
   RunWriter writer(o.output);  // before the first frame: a folder that cannot be written fails now

@@ -6,8 +6,8 @@
 
 namespace canyon::cli {
 
-Progress::Progress(std::string what, std::size_t total)
-    : what_(std::move(what)), total_(total), tty_(isatty(STDERR_FILENO) != 0),
+Progress::Progress(std::string what, std::size_t total, std::string unit)
+    : what_(std::move(what)), unit_(std::move(unit)), total_(total), tty_(isatty(STDERR_FILENO) != 0),
       start_(std::chrono::steady_clock::now()), last_draw_(start_) {}
 
 void Progress::update(std::size_t done) {
@@ -18,10 +18,11 @@ void Progress::update(std::size_t done) {
   const std::size_t decile = total_ ? done * 10 / total_ : 10;
   if (tty_) {
     if (done != total_ && now - last_draw_ < std::chrono::milliseconds(200)) return;
-    std::fprintf(stderr, "\r%s %zu/%zu  %.1f frames/s  %.0f s left   ", what_.c_str(), done, total_, rate, left);
+    std::fprintf(stderr, "\r%s %zu/%zu  %.1f %s/s  %.0f s left   ", what_.c_str(), done, total_, rate, unit_.c_str(),
+                 left);
   } else {
     if (decile == last_decile_ && done != total_) return;
-    std::fprintf(stderr, "%s %zu/%zu  %.1f frames/s  %.0f s left\n", what_.c_str(), done, total_, rate, left);
+    std::fprintf(stderr, "%s %zu/%zu  %.1f %s/s  %.0f s left\n", what_.c_str(), done, total_, rate, unit_.c_str(), left);
   }
   last_decile_ = decile;
   last_draw_ = now;

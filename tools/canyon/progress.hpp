@@ -9,14 +9,14 @@ namespace canyon::cli {
 
 class Progress {
  public:
-  Progress(std::string what, std::size_t total);
+  Progress(std::string what, std::size_t total, std::string unit = "frames");
   void update(std::size_t done);
   // A line of its own on stderr; on a terminal it replaces the progress line, which the next update redraws.
   void note(const std::string& line);
   void finish();
 
  private:
-  std::string what_;
+  std::string what_, unit_;
   std::size_t total_;
   bool tty_;
   std::size_t last_decile_ = 0;

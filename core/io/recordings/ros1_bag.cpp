@@ -54,6 +54,7 @@ class Ros1Bag final : public Recording {
                                             std::to_string(stamps_.back()) + " (use the record times: --record-stamps)");
       }
       stamps_.push_back(stamp);
+      if (options.on_index) options.on_index(i + 1, messages_->size());
     }
   }
 
