@@ -9,6 +9,7 @@
 
 #include "core/io/recording.hpp"
 #include "core/io/scan_io.hpp"
+#include "core/types/error.hpp"
 #include "tests/io/io_fixtures.hpp"
 #include "tests/support/test_data.hpp"
 
@@ -116,6 +117,31 @@ TEST(Ros1Bags, TruncatedBagKeepsTheMessagesBeforeTheCutAndSaysWhere) {
     EXPECT_EQ(bag->stamps()[f], full->stamps()[f]);
     test::expect_same_cloud(full->read(f), bag->read(f));
   }
+}
+
+TEST(Ros1Bags, ACorruptChunkFailsItsMessageAloneNamingIt) {
+  CANYON_REQUIRE_DATA(kPcapBag);
+  std::string bytes = test::read_file(data(kPcapBag));
+  for (std::size_t k = 0; k < 64; ++k) bytes[bytes.size() * 45 / 100 + k] ^= 0x5a;  // inside a middle chunk
+  const fs::path bad = test::temp_dir("ros1_corrupt") / "corrupt.bag";
+  test::write_file(bad, bytes);
+  RecordingOptions options;
+  options.record_stamps = true;  // the header pass would read the corrupt message on opening
+  const auto bag = open_recording(bad, options);
+  ASSERT_EQ(bag->size(), 5u);
+  std::size_t failed = 0;
+  for (std::size_t f = 0; f < bag->size(); ++f) {
+    try {
+      bag->read(f);
+    } catch (const InputError& e) {
+      ++failed;
+      EXPECT_NE(std::string(e.what()).find("corrupt.bag, topic /velodyne_points, message " + std::to_string(f)),
+                std::string::npos)
+          << e.what();
+    }
+  }
+  EXPECT_EQ(failed, 1u);
+  EXPECT_INPUT_ERROR([&] { open_recording(bad); }, "corrupt.bag, topic /velodyne_points, message");
 }
 
 TEST(Ros1Bags, RecordTimesReplaceHeaderStampsWhenAsked) {

@@ -46,7 +46,7 @@ class Ros1Bag final : public Recording {
     for (std::size_t i = 0; i < messages_->size(); ++i) {
       double stamp = messages_->record_time(i);
       if (!options.record_stamps) {
-        messages_->read(i, bytes);
+        messages_->read(i, bytes, frame_name(i));
         stamp = parse_ros1_pointcloud2(bytes, frame_name(i)).stamp();
       }
       if (!stamps_.empty() && stamp < stamps_.back()) {
@@ -66,7 +66,7 @@ class Ros1Bag final : public Recording {
 
  protected:
   PointCloud read_frame(std::size_t i, ScanReadReport& report) const override {
-    messages_->read(i, bytes_);
+    messages_->read(i, bytes_, frame_name(i));
     return decode_pointcloud2(parse_ros1_pointcloud2(bytes_, frame_name(i)), frame_name(i), report);
   }
 
@@ -97,8 +97,9 @@ RecordingSummary inspect_ros1_bag(const fs::path& path) {
       topic.last_stamp = messages->record_time(messages->size() - 1);
     }
     if (is_pointcloud2_type(t.type) && messages->size() > 0) {
-      messages->read(0, bytes);
-      const PointCloud2Msg msg = parse_ros1_pointcloud2(bytes, path.string() + ", topic " + t.name + ", message 0");
+      const std::string where = path.string() + ", topic " + t.name + ", message 0";
+      messages->read(0, bytes, where);
+      const PointCloud2Msg msg = parse_ros1_pointcloud2(bytes, where);
       topic.fields = describe_fields(msg);
       topic.points_first = std::size_t(msg.width) * msg.height;
     }

@@ -42,13 +42,13 @@ class LibraryMessages final : public Ros1Messages {
   std::size_t size() const override { return messages_.size(); }
   double record_time(std::size_t i) const override { return messages_[i].getTime().toSec(); }
 
-  void read(std::size_t i, std::string& out) override {
+  void read(std::size_t i, std::string& out, const std::string& where) override {
     try {
       out.resize(messages_[i].size());
       ros::serialization::OStream stream(reinterpret_cast<uint8_t*>(out.data()), static_cast<uint32_t>(out.size()));
       messages_[i].write(stream);
     } catch (const std::exception& e) {  // rosbag::BagException, ros::serialization::StreamOverrunException
-      throw_file_error(path_, "message " + std::to_string(i) + ": " + e.what());
+      throw_file_error(where, std::string("rosbag_storage: ") + e.what());
     }
   }
 

@@ -122,15 +122,16 @@ class RecordMessages final : public Ros1Messages {
   std::size_t size() const override { return selected_.size(); }
   double record_time(std::size_t i) const override { return entries_[selected_[i]].time; }
 
-  void read(std::size_t i, std::string& out) override {
+  void read(std::size_t i, std::string& out, const std::string& where) override {
     const MessageEntry& e = entries_[selected_[i]];
     if (e.chunk_offset < 0) {
       out.resize(e.size);
-      read_at(long(e.offset), out.data(), e.size);
+      read_at(long(e.offset), out.data(), e.size, where);
       return;
     }
     if (cached_chunk_ != e.chunk_offset) {
-      load_chunk(e.chunk_offset, chunks_.at(e.chunk_offset), cache_);
+      cached_chunk_ = -1;
+      load_chunk(e.chunk_offset, chunks_.at(e.chunk_offset), cache_, where);
       cached_chunk_ = e.chunk_offset;
     }
     out.assign(cache_, e.offset, e.size);
@@ -141,15 +142,15 @@ class RecordMessages final : public Ros1Messages {
     std::string name, type;
   };
 
-  void read_at(long offset, char* out, std::size_t n) {
+  void read_at(long offset, char* out, std::size_t n, const std::string& where) {
     if (std::fseek(file_.get(), offset, SEEK_SET) != 0 || std::fread(out, 1, n, file_.get()) != n) {
-      throw_file_error(path_, "cannot read " + std::to_string(n) + " bytes at offset " + std::to_string(offset));
+      throw_file_error(where, "cannot read " + std::to_string(n) + " bytes at offset " + std::to_string(offset));
     }
   }
 
-  void load_chunk(long offset, const ChunkEntry& chunk, std::string& out) {
+  void load_chunk(long offset, const ChunkEntry& chunk, std::string& out, const std::string& where) {
     std::string stored(chunk.stored, '\0');
-    read_at(offset, stored.data(), stored.size());
+    read_at(offset, stored.data(), stored.size(), where);
     if (chunk.compression == "none") {
       out = std::move(stored);
       return;
@@ -163,11 +164,11 @@ class RecordMessages final : public Ros1Messages {
     } else if (chunk.compression == "lz4") {
       rc = roslz4_buffToBuffDecompress(stored.data(), static_cast<unsigned int>(stored.size()), out.data(), &size);
     } else {
-      throw_file_error(path_, "chunk at offset " + std::to_string(offset) + " has unknown compression '" +
+      throw_file_error(where, "chunk at offset " + std::to_string(offset) + " has unknown compression '" +
                                   chunk.compression + "'");
     }
     if (rc != 0 || size != chunk.uncompressed) {
-      throw_file_error(path_, "corrupt " + chunk.compression + " chunk at offset " + std::to_string(offset));
+      throw_file_error(where, "corrupt " + chunk.compression + " chunk at offset " + std::to_string(offset));
     }
   }
 
@@ -189,7 +190,7 @@ class RecordMessages final : public Ros1Messages {
 
   void index_chunk(long data_offset, const ChunkEntry& chunk) {
     std::string bytes;
-    load_chunk(data_offset, chunk, bytes);
+    load_chunk(data_offset, chunk, bytes, path_.string());
     std::string_view rest = bytes, header, data;
     Fields fields;
     while (next_record(rest, header, data)) {
@@ -231,7 +232,7 @@ class RecordMessages final : public Ros1Messages {
         index_chunk(data_offset, {field_text(fields, "compression"), data_size, *size});
       } else if (op == kConnection) {
         std::string data(data_size, '\0');
-        read_at(data_offset, data.data(), data_size);
+        read_at(data_offset, data.data(), data_size, path_.string());
         add_connection(fields, data);
       } else if (op == kMessage) {
         add_message(fields, -1, std::size_t(data_offset), data_size);

@@ -21,8 +21,8 @@ class Ros1Messages {
   virtual void select(const std::string& topic) = 0;
   virtual std::size_t size() const = 0;
   virtual double record_time(std::size_t i) const = 0;  // seconds, when the bag recorded it
-  // The message's serialised bytes into `out` (replaced).
-  virtual void read(std::size_t i, std::string& out) = 0;
+  // The message's serialised bytes into `out` (replaced); errors name `where`.
+  virtual void read(std::size_t i, std::string& out, const std::string& where) = 0;
 };
 
 // Throws InputError naming the file and quoting rosbag_storage when the library cannot open it.
