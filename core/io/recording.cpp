@@ -28,6 +28,8 @@ const std::vector<Format>& formats() {
   static const std::vector<Format> table = {
       {[](const fs::path& p) { return lower_extension(p) == ".bag"; }, io_detail::open_ros1_bag,
        io_detail::inspect_ros1_bag},
+      {[](const fs::path& p) { return lower_extension(p) == ".pcap"; }, io_detail::open_velodyne_pcap,
+       io_detail::inspect_velodyne_pcap},
   };
   return table;
 }
