@@ -1,6 +1,6 @@
 // A Velodyne packet capture as a Recording: one frame per rotation. Opening reads every record once, keeping
 // only each frame's first byte offset and the evidence that tells the model; read(i) seeks there and decodes
-// that frame's packets alone.
+// that frame's packets alone. pcapng works the same way: libpcap reads it block by block from the same FILE.
 #include <pcap/pcap.h>
 
 #include <algorithm>
@@ -175,7 +175,11 @@ class VelodynePcap final : public Recording {
     const Frame& f = frames_[i];
     const std::size_t last = f.end.block == 0 ? f.end.packet - 1 : f.end.packet;
     PointCloud cloud;
-    cloud.reserve((last - f.begin.packet + 1) * kVelodyneBlocks * kVelodyneChannels);
+    const std::size_t most = (last - f.begin.packet + 1) * kVelodyneBlocks * kVelodyneChannels;
+    cloud.points.reserve(most);
+    cloud.intensity.reserve(most);
+    cloud.ring.reserve(most);
+    cloud.time.reserve(most);
     if (std::fseek(pcap_file(capture_.get()), f.offset, SEEK_SET) != 0) {
       throw_file_error(frame_name(i), "cannot seek to byte " + std::to_string(f.offset));
     }
@@ -211,8 +215,8 @@ class VelodynePcap final : public Recording {
       const int rc = pcap_next_ex(p, &header, &data);
       if (rc == PCAP_ERROR_BREAK) break;
       if (rc != 1) {
-        warnings_.push_back("file " + path_.string() + ": the capture ends inside the record at byte " +
-                            std::to_string(offset) + " (" + pcap_geterr(p) + "): kept the frames before it");
+        warnings_.push_back("file " + path_.string() + ": the record at byte " + std::to_string(offset) +
+                            " is cut off or corrupt (libpcap: " + pcap_geterr(p) + "): kept the frames before it");
         break;
       }
       const Kind kind = classify(link, *header, data, packet);
@@ -265,7 +269,7 @@ class VelodynePcap final : public Recording {
     if (detected == nullptr && pairs_repeat) detected = &velodyne_model(VelodyneModelId::kVlp16);
     if (detected == nullptr) detected = velodyne_model_by_product(factory_.product_id);
     const std::string evidence =
-        "packet period " + fixed(period, 0) + " us = " + std::to_string(dual_ ? 6 : 12) + " firing blocks of " +
+        "packet period " + fixed(period, 0) + " us = " + (dual_ ? "6 block pairs" : "12 blocks") + " of " +
         fixed(block_us, 1) + " us; firings j and j+16 of a block agree in " +
         fixed(100 * evidence_.similar_fraction(), 0) + "% of blocks";
     const std::string factory = "factory bytes: return mode " + hex_byte(factory_.return_mode) + ", product " +
