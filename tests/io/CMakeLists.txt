@@ -20,3 +20,7 @@ canyon_test(test_ros1_bags test_ros1_bags.cpp)
 target_link_libraries(test_ros1_bags PRIVATE canyon_io_test_fixtures)
 target_compile_definitions(test_ros1_bags PRIVATE CANYON_DEBIAN_PYTHON="${CANYON_DEBIAN_PYTHON}"
                            CANYON_ROS1_FIXTURE_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/fixtures/make_ros1_bags.py")
+
+# Velodyne pcaps: the real captures in $CANYON_DATA against reference decodes, and captures written by the test.
+canyon_test(test_velodyne_pcap test_velodyne_pcap.cpp)
+target_link_libraries(test_velodyne_pcap PRIVATE canyon_io_test_fixtures)
