@@ -57,5 +57,26 @@ TEST(RecordingOdometry, DeskewUsesTheBagsPointTimes) {
   EXPECT_FALSE(a.trajectory.poses[4].matrix() == b.trajectory.poses[4].matrix());
 }
 
+// The lz4 bag holds an independent decoder's frames of hdl32_example.pcap, stamped with the capture time of each
+// frame's first packet: canyon's own decode of the pcap cuts the same rotations at the same stamps, and the two
+// runs of the odometry agree to the decoders' documented differences.
+TEST(RecordingOdometry, ThePcapAndTheBagOfItsDecodeGiveTheSameFramesAndMotion) {
+  CANYON_REQUIRE_DATA(kPcapBag);
+  CANYON_REQUIRE_DATA("velodyne_ouster_pcaps/hdl32_example.pcap");
+  const Sequence bag = open_sequence(test::data_dir() / kPcapBag);
+  const Sequence pcap = open_sequence(test::data_dir() / "velodyne_ouster_pcaps/hdl32_example.pcap");
+  ASSERT_EQ(pcap.size(), bag.size());
+  for (std::size_t i = 0; i < bag.size(); ++i) {
+    EXPECT_NEAR(pcap.stamps[i], bag.stamps[i], 1e-6) << "frame " << i;
+    EXPECT_EQ(pcap.read(i).size(), bag.read(i).size()) << "frame " << i;
+  }
+  cpu::CpuBackend backend(2);
+  const SequenceRun a = run_sequence(bag, backend, gicp(), {});
+  const SequenceRun b = run_sequence(pcap, backend, gicp(), {});
+  const Eigen::Isometry3d end_a = a.trajectory.poses.back(), end_b = b.trajectory.poses.back();
+  EXPECT_GT(end_a.translation().norm(), 4.0);  // ~1.2 m a frame
+  EXPECT_LT((end_a.translation() - end_b.translation()).norm(), 0.05);
+}
+
 }  // namespace
 }  // namespace canyon

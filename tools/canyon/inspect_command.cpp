@@ -76,7 +76,8 @@ int run(const InspectOptions& o) {
   if (o.json) {
     std::printf("%s\n", to_json(o.path, s).dump(2).c_str());
   } else {
-    print(o.path, s, recording ? "messages" : "scans");
+    const bool packets = s.format.rfind("Velodyne", 0) == 0;  // a pcap's frames are rotations, not messages
+    print(o.path, s, !recording ? "scans" : packets ? "rotations" : "messages");
   }
   return 0;
 }

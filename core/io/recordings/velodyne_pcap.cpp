@@ -163,7 +163,7 @@ class VelodynePcap final : public Recording {
     s.format = "Velodyne pcap";
     std::error_code ec;
     s.bytes = fs::file_size(path_, ec);
-    TopicSummary t{"velodyne", std::string(model_->name), size(), stamps_.front(), stamps_.back(), "", points_first_};
+    TopicSummary t{"velodyne", std::string(model_->name), size(), stamps_.front(), stamps_.back(), "x y z intensity ring time", points_first_};
     s.topics.push_back(t);
     s.notes = notes_;
     s.notes.insert(s.notes.end(), warnings_.begin(), warnings_.end());
