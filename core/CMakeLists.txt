@@ -12,8 +12,9 @@ target_include_directories(canyon_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/canyon>)
 target_link_libraries(canyon_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE liblzf::liblzf tsl::robin_map)
-target_compile_definitions(canyon_core PUBLIC CANYON_VERSION="${PROJECT_VERSION}"
-                           PRIVATE CANYON_GIT_REVISION="${CANYON_GIT_REVISION}")
+target_compile_definitions(canyon_core PUBLIC CANYON_VERSION="${PROJECT_VERSION}")
+# On version.cpp alone: the revision changes with every commit, and on the whole library it rebuilt all of it.
+set_source_files_properties(version.cpp PROPERTIES COMPILE_DEFINITIONS CANYON_GIT_REVISION="${CANYON_GIT_REVISION}")
 set_target_properties(canyon_core PROPERTIES OUTPUT_NAME canyon_core)
 if(CANYON_ISA_FLAGS)
   target_compile_options(canyon_core PUBLIC $<$<COMPILE_LANGUAGE:CXX>:${CANYON_ISA_FLAGS}>
