@@ -1,10 +1,21 @@
 // A recording of one extension (CANYON_FUZZ_EXTENSION: .bag or .pcap): open_recording, every frame read, then
 // inspect_recording, which reports even on recordings a run would refuse.
+#include <dlfcn.h>
+
 #include <cmath>
 
 #include "core/io/recording.hpp"
 #include "core/types/error.hpp"
 #include "tests/fuzz/fuzz_support.hpp"
+
+#ifdef CANYON_FUZZ_PRELOAD
+// rosbag_storage loads this plugin for every bag it opens and unloads it at close; loaded here for good, each open
+// finds it mapped and a run takes a third of the time.
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+  if (dlopen(CANYON_FUZZ_PRELOAD, RTLD_NOW | RTLD_NODELETE) == nullptr) canyon::fuzz::fail(dlerror());
+  return 0;
+}
+#endif
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const auto path = canyon::fuzz::write_input(data, size, std::string("recording") + CANYON_FUZZ_EXTENSION);
