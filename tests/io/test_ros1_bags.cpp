@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <vector>
 
 #include "core/io/recording.hpp"
 #include "core/io/scan_io.hpp"
@@ -264,6 +265,41 @@ TEST(Ros1BagErrors, NotABagAndMissingFiles) {
   EXPECT_INPUT_ERROR([&] { open_recording(dir / "absent.bag"); }, "absent.bag", "no such file");
   test::write_file(dir / "empty.bag", "");
   EXPECT_INPUT_ERROR([&] { open_recording(dir / "empty.bag"); }, "empty.bag");
+}
+
+// A bag record: its header fields ("name=value", each after its uint32 length) and data, each after a uint32 length.
+std::string bag_record(const std::vector<std::string>& fields, const std::string& data) {
+  std::string header, out;
+  for (const std::string& f : fields) {
+    test::put<uint32_t>(header, uint32_t(f.size()));
+    header += f;
+  }
+  test::put<uint32_t>(out, uint32_t(header.size()));
+  out += header;
+  test::put<uint32_t>(out, uint32_t(data.size()));
+  return out + data;
+}
+
+// Found by tests/fuzz: lengths and sizes that the file cannot hold were allocated for (up to 4 GiB) by rosbag_storage
+// and by canyon's record reader, before either found the file too short. Neither is given such a bag now.
+TEST(Ros1BagErrors, LengthsPastTheEndOfTheFileAreRefusedBeforeAllocating) {
+  const fs::path dir = test::temp_dir("ros1_errors");
+  std::string bytes = "#ROSBAG V2.0\n";
+  test::put<uint32_t>(bytes, 0xFFFFFFF0u);
+  test::write_file(dir / "huge_header.bag", bytes + "op=\x03");
+  EXPECT_INPUT_ERROR([&] { open_recording(dir / "huge_header.bag"); }, "huge_header.bag",
+                     "rosbag_storage cannot be given", "the record at byte 13 runs past the end of the file");
+
+  const std::string size = std::string("size=") + std::string("\xff\xff\xff\x7f", 4);
+  test::write_file(dir / "huge_chunk.bag", "#ROSBAG V2.0\n" + bag_record({"op=\x05", "compression=none", size}, "abcd"));
+  EXPECT_INPUT_ERROR([&] { open_recording(dir / "huge_chunk.bag"); }, "huge_chunk.bag",
+                     "claims a chunk of 2147483647 bytes");
+  EXPECT_INPUT_ERROR([&] { inspect_recording(dir / "huge_chunk.bag"); }, "huge_chunk.bag", "claims a chunk");
+
+  // rosbag_storage reads past a longer first line as if it ended there.
+  test::write_file(dir / "long_first_line.bag", "#ROSBAG V2.0    \n" + bag_record({"op=\x03"}, ""));
+  EXPECT_INPUT_ERROR([&] { open_recording(dir / "long_first_line.bag"); }, "long_first_line.bag",
+                     "first line is not '#ROSBAG V2.0'");
 }
 
 }  // namespace

@@ -15,6 +15,8 @@ namespace {
 class LibraryMessages final : public Ros1Messages {
  public:
   explicit LibraryMessages(const std::filesystem::path& path) : path_(path) {
+    const std::string problem = index_problem(path, largest_chunk_);
+    if (!problem.empty()) throw_file_error(path, "an index rosbag_storage cannot be given: " + problem);
     try {
       bag_.open(path.string(), rosbag::bagmode::Read);
       rosbag::View all(bag_);
@@ -44,10 +46,15 @@ class LibraryMessages final : public Ros1Messages {
 
   void read(std::size_t i, std::string& out, const std::string& where) override {
     try {
-      out.resize(messages_[i].size());
+      // The size is the record's own word: bounded by the chunk it lies in before anything is allocated for it.
+      const uint32_t size = messages_[i].size();
+      if (size > largest_chunk_) {
+        throw std::runtime_error("a message of " + std::to_string(size) + " bytes, more than any chunk holds");
+      }
+      out.resize(size);
       ros::serialization::OStream stream(reinterpret_cast<uint8_t*>(out.data()), static_cast<uint32_t>(out.size()));
       messages_[i].write(stream);
-    } catch (const std::exception& e) {  // rosbag::BagException, ros::serialization::StreamOverrunException
+    } catch (const std::exception& e) {  // rosbag::BagException, ros::serialization::StreamOverrunException, the size
       throw_file_error(where, std::string("rosbag_storage: ") + e.what());
     }
   }
@@ -57,6 +64,7 @@ class LibraryMessages final : public Ros1Messages {
   rosbag::Bag bag_;
   std::vector<BagTopic> topics_;
   std::vector<rosbag::MessageInstance> messages_;
+  std::size_t largest_chunk_ = 0;
 };
 
 }  // namespace

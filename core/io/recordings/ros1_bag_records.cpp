@@ -20,7 +20,8 @@ namespace canyon::io_detail {
 namespace {
 
 constexpr std::string_view kMagic = "#ROSBAG V2.0\n";
-enum Op : uint8_t { kMessage = 0x02, kChunk = 0x05, kConnection = 0x07 };
+enum Op : uint8_t { kMessage = 0x02, kBagHeader = 0x03, kIndexData = 0x04, kChunk = 0x05, kChunkInfo = 0x06, kConnection = 0x07 };
+constexpr std::size_t kIndexEntryBytes = 12;  // an index data record's entry: time (8), offset in the chunk (4)
 
 struct FileCloser {
   void operator()(std::FILE* f) const { std::fclose(f); }
@@ -155,14 +156,15 @@ class RecordMessages final : public Ros1Messages {
       out = std::move(stored);
       return;
     }
-    out.resize(chunk.uncompressed);
-    unsigned int size = static_cast<unsigned int>(out.size());
+    // Left uninitialised: a corrupt size costs address space, not memory, until the decompressor fails.
+    const std::unique_ptr<char[]> buffer(new char[chunk.uncompressed]);
+    unsigned int size = static_cast<unsigned int>(chunk.uncompressed);
     int rc = 0;
     if (chunk.compression == "bz2") {
-      rc = BZ2_bzBuffToBuffDecompress(out.data(), &size, stored.data(), static_cast<unsigned int>(stored.size()), 0, 0);
+      rc = BZ2_bzBuffToBuffDecompress(buffer.get(), &size, stored.data(), static_cast<unsigned int>(stored.size()), 0, 0);
       rc = rc == BZ_OK ? 0 : rc;
     } else if (chunk.compression == "lz4") {
-      rc = roslz4_buffToBuffDecompress(stored.data(), static_cast<unsigned int>(stored.size()), out.data(), &size);
+      rc = roslz4_buffToBuffDecompress(stored.data(), static_cast<unsigned int>(stored.size()), buffer.get(), &size);
     } else {
       throw_file_error(where, "chunk at offset " + std::to_string(offset) + " has unknown compression '" +
                                   chunk.compression + "'");
@@ -170,6 +172,7 @@ class RecordMessages final : public Ros1Messages {
     if (rc != 0 || size != chunk.uncompressed) {
       throw_file_error(where, "corrupt " + chunk.compression + " chunk at offset " + std::to_string(offset));
     }
+    out.assign(buffer.get(), size);
   }
 
   void add_connection(const Fields& header, std::string_view data) {
@@ -211,8 +214,10 @@ class RecordMessages final : public Ros1Messages {
       uint32_t header_size = 0, data_size = 0;
       const std::size_t got = std::fread(&header_size, 1, 4, file_.get());
       if (got == 0) return;  // the end of a complete file
-      header.resize(header_size);
-      const bool complete = got == 4 && std::fread(header.data(), 1, header_size, file_.get()) == header_size &&
+      // A header longer than the rest of the file is a cut-off record, found without allocating for its length.
+      const bool fits = got == 4 && long(header_size) <= file_size() - at - 4;
+      header.resize(fits ? header_size : 0);
+      const bool complete = fits && std::fread(header.data(), 1, header_size, file_.get()) == header_size &&
                             std::fread(&data_size, 1, 4, file_.get()) == 4;
       const long data_offset = std::ftell(file_.get());
       if (!complete || std::fseek(file_.get(), long(data_size), SEEK_CUR) != 0 ||
@@ -229,6 +234,10 @@ class RecordMessages final : public Ros1Messages {
       if (op == kChunk) {
         const auto size = field_value<uint32_t>(fields, "size");
         if (!size) throw_file_error(path_, "chunk at byte " + std::to_string(at) + " has no size");
+        if (*size > kMaxChunkBytes) {
+          throw_file_error(path_, "chunk at byte " + std::to_string(at) + " claims " + std::to_string(*size) +
+                                      " bytes uncompressed, more than the " + std::to_string(kMaxChunkBytes) + " canyon reads");
+        }
         index_chunk(data_offset, {field_text(fields, "compression"), data_size, *size});
       } else if (op == kConnection) {
         std::string data(data_size, '\0');
@@ -264,6 +273,67 @@ class RecordMessages final : public Ros1Messages {
 
 std::unique_ptr<Ros1Messages> scan_bag_records(const std::filesystem::path& path, std::string& warning) {
   return std::make_unique<RecordMessages>(path, warning);
+}
+
+std::string index_problem(const std::filesystem::path& path, std::size_t& largest_chunk) {
+  largest_chunk = 0;
+  std::unique_ptr<std::FILE, FileCloser> file(std::fopen(path.c_str(), "rb"));
+  std::error_code ec;
+  const auto file_size = std::filesystem::file_size(path, ec);
+  std::string magic(kMagic.size(), '\0');
+  if (!file || ec) return "";  // the library says why it cannot open it
+  if (std::fread(magic.data(), 1, magic.size(), file.get()) != magic.size() || magic != kMagic) {
+    return "its first line is not '#ROSBAG V2.0'";
+  }
+  std::map<uint64_t, uint32_t> chunks;  // uncompressed size by record offset
+  std::vector<uint64_t> records, chunk_positions;
+  uint64_t index_pos = 0;
+  std::size_t chunk_size = 0;  // of the chunk the index data records that follow it point into
+  std::string header, data;
+  Fields fields;
+  for (uint64_t at = kMagic.size(); at < file_size;) {
+    const std::string where = "the record at byte " + std::to_string(at);
+    uint32_t header_size = 0, data_size = 0;
+    if (file_size - at < 8 || std::fread(&header_size, 1, 4, file.get()) != 4 || header_size > file_size - at - 8) {
+      return where + " runs past the end of the file";
+    }
+    header.resize(header_size);
+    if (std::fread(header.data(), 1, header_size, file.get()) != header_size ||
+        std::fread(&data_size, 1, 4, file.get()) != 4 || data_size > file_size - at - 8 - header_size) {
+      return where + " runs past the end of the file";
+    }
+    if (!parse_fields(header, fields)) return where + " has a malformed header";
+    records.push_back(at);
+    const auto op = field_value<uint8_t>(fields, "op");
+    bool skip = true;
+    if (op == kBagHeader) index_pos = field_value<uint64_t>(fields, "index_pos").value_or(0);
+    if (op == kChunkInfo) chunk_positions.push_back(field_value<uint64_t>(fields, "chunk_pos").value_or(0));
+    if (op == kChunk) {
+      chunk_size = field_value<uint32_t>(fields, "size").value_or(0);
+      if (chunk_size > kMaxChunkBytes) return where + " claims a chunk of " + std::to_string(chunk_size) + " bytes";
+      chunks[at] = uint32_t(chunk_size);
+      largest_chunk = std::max(largest_chunk, chunk_size);
+    }
+    if (op == kIndexData) {  // every entry must point into the chunk before it
+      data.resize(data_size);
+      if (std::fread(data.data(), 1, data_size, file.get()) != data_size) return where + " cannot be read";
+      if (data_size % kIndexEntryBytes != 0) return where + " has index entries of a size other than 12 bytes";
+      for (std::size_t k = 8; k < data.size(); k += kIndexEntryBytes) {
+        uint32_t offset = 0;
+        std::memcpy(&offset, data.data() + k, 4);
+        if (offset >= chunk_size) return where + " points past the end of its chunk";
+      }
+      skip = false;
+    }
+    if (skip && std::fseek(file.get(), long(data_size), SEEK_CUR) != 0) return where + " cannot be skipped";
+    at += 8 + uint64_t(header_size) + data_size;
+  }
+  const auto is_record = [&](uint64_t pos) { return std::binary_search(records.begin(), records.end(), pos); };
+  if (index_pos != 0 && !is_record(index_pos)) return "the index position " + std::to_string(index_pos) + " is no record";
+  for (uint64_t pos : chunk_positions) {
+    if (chunks.count(pos) == 0) return "a chunk position " + std::to_string(pos) + " is no chunk";
+  }
+  return "";
 }
 
 std::string first_chunk_compression(const std::filesystem::path& path) {

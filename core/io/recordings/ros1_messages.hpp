@@ -25,7 +25,16 @@ class Ros1Messages {
   virtual void read(std::size_t i, std::string& out, const std::string& where) = 0;
 };
 
-// Throws InputError naming the file and quoting rosbag_storage when the library cannot open it.
+// No chunk canyon reads holds more than this uncompressed (rosbag writes 768 KiB chunks, or one message's worth):
+// a larger size is a corrupt record, refused before allocating for it.
+constexpr std::size_t kMaxChunkBytes = std::size_t{1} << 30;
+
+// Why the bag's index must not be handed to rosbag_storage, which trusts every length and position it reads (a
+// corrupt one makes it allocate gigabytes or read past its buffers); "" when it may, or when the file cannot be read.
+// Reads the record headers and index records only, never chunk data. Sets `largest_chunk` (uncompressed bytes).
+std::string index_problem(const std::filesystem::path& path, std::size_t& largest_chunk);
+
+// Throws InputError naming the file and quoting rosbag_storage when the library cannot open it, or index_problem.
 std::unique_ptr<Ros1Messages> open_indexed_bag(const std::filesystem::path& path);
 
 // Reads the records in file order, decompressing one chunk at a time (none, bz2, lz4). Stops at the first record
