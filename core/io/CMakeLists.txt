@@ -26,6 +26,8 @@ target_sources(canyon_core PRIVATE
   recordings/ros1_bag_library.cpp
   recordings/ros1_bag_records.cpp
   recordings/ros1_bag.cpp
+  recordings/cdr_pointcloud2.cpp
+  recordings/ros2_bag.cpp
 )
 # The recording readers' libraries stay private: canyon's headers never include theirs.
 target_link_libraries(canyon_core PRIVATE canyon::rosbag canyon::pcap canyon::zstd canyon::lz4 BZip2::BZip2 ZLIB::ZLIB
