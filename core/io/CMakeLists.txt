@@ -28,6 +28,9 @@ target_sources(canyon_core PRIVATE
   recordings/ros1_bag.cpp
   recordings/cdr_pointcloud2.cpp
   recordings/ros2_bag.cpp
+  recordings/mcap_records.cpp
+  recordings/mcap_index.cpp
+  recordings/mcap_file.cpp
 )
 # The recording readers' libraries stay private: canyon's headers never include theirs.
 target_link_libraries(canyon_core PRIVATE canyon::rosbag canyon::pcap canyon::zstd canyon::lz4 BZip2::BZip2 ZLIB::ZLIB

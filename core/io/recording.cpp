@@ -28,6 +28,7 @@ const std::vector<Format>& formats() {
   static const std::vector<Format> table = {
       {[](const fs::path& p) { return lower_extension(p) == ".bag"; }, io_detail::open_ros1_bag,
        io_detail::inspect_ros1_bag},
+      {[](const fs::path& p) { return lower_extension(p) == ".mcap"; }, io_detail::open_mcap, io_detail::inspect_mcap},
   };
   return table;
 }

@@ -10,5 +10,8 @@ namespace canyon::io_detail {
 std::unique_ptr<Recording> open_ros1_bag(const std::filesystem::path& path, const RecordingOptions& options);
 RecordingSummary inspect_ros1_bag(const std::filesystem::path& path);
 
+// MCAP files (core/io/recordings/mcap_file.cpp).
+std::unique_ptr<Recording> open_mcap(const std::filesystem::path& path, const RecordingOptions& options);
+RecordingSummary inspect_mcap(const std::filesystem::path& path);
 
 }  // namespace canyon::io_detail

@@ -3,7 +3,9 @@
 // message, the first message's layout for `canyon inspect`, and the check that stamps never decrease.
 #include <cstddef>
 #include <cstdint>
+#include <filesystem>
 #include <functional>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -36,5 +38,13 @@ inline double ns_to_seconds(uint64_t ns) {
 // Appends a frame's stamp. Frames come in the bag's receive order, and a header stamp before the previous one
 // (a driver restamping) is refused as the ROS 1 reader refuses it, naming `where`.
 void append_stamp(std::vector<double>& stamps, double stamp, const std::string& where);
+
+// The files of a rosbag2 bag stored as MCAP, read as one recording (core/io/recordings/mcap_file.cpp).
+// message_compression: "zstd" when metadata.yaml says the messages are compressed one by one, else "".
+std::unique_ptr<Recording> open_mcap_files(const std::filesystem::path& bag,
+                                           const std::vector<std::filesystem::path>& files,
+                                           const RecordingOptions& options, const std::string& message_compression);
+RecordingSummary inspect_mcap_files(const std::filesystem::path& bag, const std::vector<std::filesystem::path>& files,
+                                    const std::string& message_compression);
 
 }  // namespace canyon::io_detail
