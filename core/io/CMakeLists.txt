@@ -31,6 +31,7 @@ target_sources(canyon_core PRIVATE
   recordings/mcap_records.cpp
   recordings/mcap_index.cpp
   recordings/mcap_file.cpp
+  recordings/rosbag2_sqlite.cpp
 )
 # The recording readers' libraries stay private: canyon's headers never include theirs.
 target_link_libraries(canyon_core PRIVATE canyon::rosbag canyon::pcap canyon::zstd canyon::lz4 BZip2::BZip2 ZLIB::ZLIB

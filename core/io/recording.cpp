@@ -29,6 +29,8 @@ const std::vector<Format>& formats() {
       {[](const fs::path& p) { return lower_extension(p) == ".bag"; }, io_detail::open_ros1_bag,
        io_detail::inspect_ros1_bag},
       {[](const fs::path& p) { return lower_extension(p) == ".mcap"; }, io_detail::open_mcap, io_detail::inspect_mcap},
+      {[](const fs::path& p) { return lower_extension(p) == ".db3" || io_detail::is_rosbag2_directory(p); },
+       io_detail::open_rosbag2, io_detail::inspect_rosbag2},
   };
   return table;
 }

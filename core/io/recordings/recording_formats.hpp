@@ -13,5 +13,10 @@ RecordingSummary inspect_ros1_bag(const std::filesystem::path& path);
 // MCAP files (core/io/recordings/mcap_file.cpp).
 std::unique_ptr<Recording> open_mcap(const std::filesystem::path& path, const RecordingOptions& options);
 RecordingSummary inspect_mcap(const std::filesystem::path& path);
+// rosbag2 bags: a directory holding metadata.yaml (sqlite3 or MCAP storage) or a lone .db3 file
+// (core/io/recordings/rosbag2_sqlite.cpp).
+bool is_rosbag2_directory(const std::filesystem::path& path);
+std::unique_ptr<Recording> open_rosbag2(const std::filesystem::path& path, const RecordingOptions& options);
+RecordingSummary inspect_rosbag2(const std::filesystem::path& path);
 
 }  // namespace canyon::io_detail
