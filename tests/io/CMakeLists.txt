@@ -20,3 +20,8 @@ canyon_test(test_ros1_bags test_ros1_bags.cpp)
 target_link_libraries(test_ros1_bags PRIVATE canyon_io_test_fixtures)
 target_compile_definitions(test_ros1_bags PRIVATE CANYON_DEBIAN_PYTHON="${CANYON_DEBIAN_PYTHON}"
                            CANYON_ROS1_FIXTURE_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/fixtures/make_ros1_bags.py")
+
+# ROS 2 bags: the real MCAP and sqlite3 files in $CANYON_DATA, and bags written at test time byte by byte (MCAP
+# chunks compressed with liblz4 and libzstd) or with libsqlite3.
+canyon_test(test_ros2_bags test_ros2_bags.cpp test_mcap_files.cpp test_rosbag2_sqlite.cpp ros2_bag_fixtures.cpp)
+target_link_libraries(test_ros2_bags PRIVATE canyon_io_test_fixtures canyon::lz4 canyon::zstd ZLIB::ZLIB SQLite::SQLite3)
