@@ -24,3 +24,8 @@ target_compile_definitions(test_ros1_bags PRIVATE CANYON_DEBIAN_PYTHON="${CANYON
 # Velodyne pcaps: the real captures in $CANYON_DATA against reference decodes, and captures written by the test.
 canyon_test(test_velodyne_pcap test_velodyne_pcap.cpp)
 target_link_libraries(test_velodyne_pcap PRIVATE canyon_io_test_fixtures)
+
+# ROS 2 bags: the real MCAP and sqlite3 files in $CANYON_DATA, and bags written at test time byte by byte (MCAP
+# chunks compressed with liblz4 and libzstd) or with libsqlite3.
+canyon_test(test_ros2_bags test_ros2_bags.cpp test_mcap_files.cpp test_rosbag2_sqlite.cpp ros2_bag_fixtures.cpp)
+target_link_libraries(test_ros2_bags PRIVATE canyon_io_test_fixtures canyon::lz4 canyon::zstd ZLIB::ZLIB SQLite::SQLite3)
