@@ -43,4 +43,8 @@ std::string choose_topic(const std::filesystem::path& file, const std::vector<Ba
   return clouds[0]->name;
 }
 
+std::string message_name(const std::filesystem::path& file, const std::string& topic, std::size_t index) {
+  return file.string() + ", topic " + topic + ", message " + std::to_string(index);
+}
+
 }  // namespace canyon::io_detail

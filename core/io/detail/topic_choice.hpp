@@ -20,4 +20,7 @@ bool is_pointcloud2_type(const std::string& type);
 std::string choose_topic(const std::filesystem::path& file, const std::vector<BagTopic>& topics,
                          const std::string& requested);
 
+// "FILE, topic T, message i": how every bag reader names a message in errors.
+std::string message_name(const std::filesystem::path& file, const std::string& topic, std::size_t index);
+
 }  // namespace canyon::io_detail

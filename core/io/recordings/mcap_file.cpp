@@ -91,7 +91,7 @@ RecordingSummary summarize(const McapBag& bag) {
       t.last_stamp = ns_to_seconds(last);
     }
     if (t.messages != 0 && is_pointcloud2_type(t.type) && first->encoding == "cdr") {
-      const std::string where = bag.path.string() + ", topic " + name + ", message 0";
+      const std::string where = message_name(bag.path, name, 0);
       describe_first_message([&] { return bag.payload(first->first, where, cache); }, where, t, s.notes);
     }
     s.topics.push_back(t);
@@ -135,7 +135,7 @@ class McapRecording final : public Recording {
   }
 
   std::string frame_name(std::size_t i) const override {
-    return path_.string() + ", topic " + topic_ + ", message " + std::to_string(i);
+    return message_name(path_, topic_, i);
   }
   RecordingSummary summary() const override { return summarize(bag_); }
 

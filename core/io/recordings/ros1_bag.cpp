@@ -59,7 +59,7 @@ class Ros1Bag final : public Recording {
   }
 
   std::string frame_name(std::size_t i) const override {
-    return path_.string() + ", topic " + topic_ + ", message " + std::to_string(i);
+    return message_name(path_, topic_, i);
   }
 
   RecordingSummary summary() const override { return inspect_ros1_bag(path_); }
@@ -97,7 +97,7 @@ RecordingSummary inspect_ros1_bag(const fs::path& path) {
       topic.last_stamp = messages->record_time(messages->size() - 1);
     }
     if (is_pointcloud2_type(t.type) && messages->size() > 0) {
-      const std::string where = path.string() + ", topic " + t.name + ", message 0";
+      const std::string where = message_name(path, t.name, 0);
       messages->read(0, bytes, where);
       const PointCloud2Msg msg = parse_ros1_pointcloud2(bytes, where);
       topic.fields = describe_fields(msg);

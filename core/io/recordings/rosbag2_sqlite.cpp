@@ -234,7 +234,7 @@ RecordingSummary summarize(const Db3Bag& bag) {
     }
     if (first.second != nullptr) t.first_stamp = ns_to_seconds(uint64_t(first.second->first));
     if (first.second != nullptr && is_pointcloud2_type(t.type) && first.second->format == "cdr") {
-      const std::string where = bag.path.string() + ", topic " + name + ", message 0";
+      const std::string where = message_name(bag.path, name, 0);
       describe_first_message([&] { return bag.payload(first.first, first.second->first_row, where, blob, inflated); },
                              where, t, s.notes);
     }
@@ -280,7 +280,7 @@ class SqliteRecording final : public Recording {
   }
 
   std::string frame_name(std::size_t i) const override {
-    return path_.string() + ", topic " + topic_ + ", message " + std::to_string(i);
+    return message_name(path_, topic_, i);
   }
   RecordingSummary summary() const override { return summarize(bag_); }
 
