@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs canyon to a temporary prefix, builds the README's example program against it with
-# find_package(canyon), and runs it on a small generated sequence.
+# find_package(canyon), and runs it on a small generated sequence. Then moves the install elsewhere and runs
+# canyon bench from there: the installed program finds its report renderer relative to itself.
 set -euo pipefail
 build_dir=$1      # the project's build directory
 source_dir=$2     # the project's source directory
@@ -15,3 +16,11 @@ cmake --build "$work" >/dev/null
 lines=$(wc -l < "$work/out.txt")
 echo "example printed $lines poses"
 test "$lines" -ge 3
+
+moved=$(mktemp -d)
+trap 'rm -rf "$prefix" "$work" "$moved"' EXIT
+mv "$prefix" "$moved/canyon"
+"$moved/canyon/bin/canyon" bench --methods gicp --backends cpu --sequences "$sequence" -o "$work/report" >/dev/null 2>&1
+figures=$(ls "$work/report/figures"/*.png | wc -l)
+echo "moved install: canyon bench drew $figures figures"
+test "$figures" -ge 4

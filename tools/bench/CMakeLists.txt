@@ -35,3 +35,10 @@ endif()
 target_compile_definitions(canyon_bench PRIVATE
   CANYON_BENCH_PYTHON="${bench_python}"
   CANYON_BENCH_RENDERER="${PROJECT_SOURCE_DIR}/benchmarks/report/render.py")
+
+# The renderer and its modules go where an installed canyon finds them, relative to its own bin/.
+install(FILES ${PROJECT_SOURCE_DIR}/benchmarks/report/render.py ${PROJECT_SOURCE_DIR}/benchmarks/report/boxplot_figures.py
+              ${PROJECT_SOURCE_DIR}/benchmarks/report/cost_figure.py ${PROJECT_SOURCE_DIR}/benchmarks/report/factor_figure.py
+              ${PROJECT_SOURCE_DIR}/benchmarks/report/figure_style.py
+              ${PROJECT_SOURCE_DIR}/benchmarks/report/trajectory_figures.py
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/canyon)

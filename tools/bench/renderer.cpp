@@ -39,10 +39,21 @@ std::string from_env(const char* name, const std::string& fallback) {
   return v && *v ? std::string(v) : fallback;
 }
 
+// PREFIX/share/canyon/render.py for a program at PREFIX/bin/canyon, when it is there.
+std::filesystem::path installed_script() {
+  std::error_code ec;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (ec) return {};
+  const std::filesystem::path script = exe.parent_path().parent_path() / "share" / "canyon" / "render.py";
+  return std::filesystem::exists(script, ec) ? script : std::filesystem::path();
+}
+
 }  // namespace
 
 Renderer find_renderer() {
-  return {from_env("CANYON_PYTHON", CANYON_BENCH_PYTHON), from_env("CANYON_BENCH_RENDERER", CANYON_BENCH_RENDERER)};
+  const std::filesystem::path installed = installed_script();
+  const std::string fallback = installed.empty() ? std::string(CANYON_BENCH_RENDERER) : installed.string();
+  return {from_env("CANYON_PYTHON", CANYON_BENCH_PYTHON), from_env("CANYON_BENCH_RENDERER", fallback)};
 }
 
 std::string renderer_problem(const Renderer& r) {

@@ -1,8 +1,9 @@
 #pragma once
 // The figures of a report are drawn by the one renderer, benchmarks/report/render.py (Python with Debian's
 // matplotlib and numpy), for `canyon bench` and the Snakemake workflow alike. The interpreter is the one
-// found at configure time (CANYON_BENCH_PYTHON), or $CANYON_PYTHON; the script is found in the source tree,
-// or at $CANYON_BENCH_RENDERER.
+// found at configure time (CANYON_BENCH_PYTHON), or $CANYON_PYTHON. The script is $CANYON_BENCH_RENDERER, else
+// share/canyon/render.py beside the running program's bin/ (an install, wherever it was moved), else the source
+// tree's (a build tree).
 #include <filesystem>
 #include <string>
 
