@@ -82,8 +82,13 @@ struct Pass {
   std::size_t points = 0, payload_bytes = 0;
 };
 
-// One pass over every frame of an opened recording.
-Pass read_all(const Recording& recording) {
+// One pass over every frame of a freshly opened recording, so that no chunk is still cached from the last pass or
+// from the opening's header-stamp pass (record stamps: the opening decodes nothing). The opening is not timed.
+Pass read_all(const fs::path& path) {
+  RecordingOptions options;
+  options.record_stamps = true;
+  const auto recording_ptr = open_recording(path, options);
+  const Recording& recording = *recording_ptr;
   Pass p;
   const auto t = Clock::now();
   for (std::size_t i = 0; i < recording.size(); ++i) {
@@ -111,6 +116,15 @@ Pass read_raw(const rosbag::Bag& bag) {
   return p;
 }
 
+// A file's size, or the sum of a rosbag2 directory's files.
+std::uintmax_t bytes_of(const fs::path& path) {
+  std::error_code ec;
+  if (!fs::is_directory(path)) return fs::file_size(path, ec);
+  std::uintmax_t n = 0;
+  for (const auto& e : fs::directory_iterator(path)) n += e.is_regular_file() ? e.file_size() : 0;
+  return n;
+}
+
 void bench_recording(const fs::path& path, double budget) {
   if (!fs::exists(path)) {
     std::printf("  %-44s (not in the data folder)\n", path.filename().c_str());
@@ -124,15 +138,14 @@ void bench_recording(const fs::path& path, double budget) {
   Pass pass, raw;
   const auto start = Clock::now();
   while (seconds_since(start) < budget || canyon_s.size() < 3) {
-    pass = read_all(*recording);
+    pass = read_all(path);
     canyon_s.push_back(pass.seconds);
     if (ros1) {
       raw = read_raw(bag);
       raw_s.push_back(raw.seconds);
     }
   }
-  std::error_code ec;
-  const double file_mb = double(fs::is_directory(path) ? 0 : fs::file_size(path, ec)) / 1e6;
+  const double file_mb = double(bytes_of(path)) / 1e6;
   const double t = median(canyon_s);
   std::printf("  %-44s %3zu frames %7.2f MB  %8.2f ms  %8.0f MB/s  %6.2f Mpoints/s", path.filename().c_str(),
               recording->size(), file_mb, 1e3 * t, file_mb / t, double(pass.points) / t / 1e6);
