@@ -4,8 +4,9 @@
 // library canyon uses: the floor of any reader built on it), interleaved with canyon's reads. Then odometry
 // (gicp, 2 threads) straight from the lz4 bag beside the same run from a directory of PCD files holding the
 // same scans, opening included, interleaved.
-// The drive for that is long enough for opening to count as it does on a real recording: the lz4 bag's 5
-// scans played forth and back to 60 frames, written by rosbag_storage itself with lz4 chunks and fresh stamps.
+// That drive is long enough for opening and first reads to weigh as on a real recording: the lz4 bag's 5 scans
+// played forth and back to 60 frames, written by rosbag_storage itself (lz4 chunks, and uncompressed for the
+// read rates) with fresh stamps.
 // Usage: bench_recordings [DATA_DIR] [SECONDS_PER_MEASUREMENT]
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
@@ -175,7 +176,8 @@ OdometryTime odometry_seconds(const fs::path& sequence_path) {
 }
 
 // The source's messages forth and back, `frames` of them, 0.1 s apart, header stamps rewritten.
-void write_long_bag(const fs::path& source, const fs::path& out, std::size_t frames) {
+void write_long_bag(const fs::path& source, const fs::path& out, std::size_t frames,
+                    rosbag::compression::CompressionType compression) {
   rosbag::Bag in(source.string());
   std::vector<std::string> scans;
   for (const rosbag::MessageInstance& m : rosbag::View(in)) {
@@ -185,7 +187,7 @@ void write_long_bag(const fs::path& source, const fs::path& out, std::size_t fra
     scans.push_back(std::move(bytes));
   }
   rosbag::Bag bag(out.string(), rosbag::bagmode::Write);
-  bag.setCompression(rosbag::compression::LZ4);
+  bag.setCompression(compression);
   const std::size_t period = 2 * (scans.size() - 1);
   for (std::size_t f = 0; f < frames; ++f) {
     const std::size_t k = f % period < scans.size() ? f % period : period - f % period;
@@ -197,13 +199,8 @@ void write_long_bag(const fs::path& source, const fs::path& out, std::size_t fra
   }
 }
 
-void bench_odometry(const fs::path& source, double budget) {
-  if (!fs::exists(source)) return;
-  const fs::path dir = fs::temp_directory_path() / "canyon_bench_recordings";
-  fs::remove_all(dir);
+void bench_odometry(const fs::path& bag, const fs::path& dir, double budget) {
   fs::create_directories(dir / "pcd");
-  const fs::path bag = dir / "long_drive.bag";
-  write_long_bag(source, bag, 60);
   const auto recording = open_recording(bag);
   std::string times;
   for (std::size_t i = 0; i < recording->size(); ++i) {
@@ -233,7 +230,6 @@ void bench_odometry(const fs::path& source, double budget) {
   std::printf("  from a directory of binary PCD files %7.1f + %7.1f = %7.1f ms   bag / PCD: run %.3f, total %.3f\n",
               1e3 * median(pcd_open), 1e3 * median(pcd_run), 1e3 * median(pcd_all), median(bag_run) / median(pcd_run),
               median(bag_all) / median(pcd_all));
-  fs::remove_all(dir);
 }
 
 }  // namespace
@@ -243,16 +239,31 @@ int main(int argc, char** argv) {
   using namespace canyon::bench;
   const fs::path data = data_root(argc, argv);
   const double budget = argc > 2 ? std::atof(argv[2]) : 1.0;
-  std::printf("reading every frame, one core, median pass (file MB/s; points before dropping NaN/zero):\n");
+  const fs::path tmp = fs::temp_directory_path() / "canyon_bench_recordings";
+  fs::remove_all(tmp);
+  fs::create_directories(tmp);
+  const fs::path source = data / "velodyne_reference/bags/hdl32_pcap_lz4.bag";
+  std::vector<fs::path> recordings;
   for (const char* sub : {"velodyne_reference/bags/hdl32_pair.bag", "velodyne_reference/bags/hdl32_pcap_lz4.bag",
                           "ros2_bags/hdl32_pcap_2scans.mcap", "ros2_bags/hdl32_pcap_1scan_zstd.mcap",
                           "ros2_bags/hdl32_pcap_2scans_sqlite3", "velodyne_ouster_pcaps/hdl32_example.pcap"}) {
+    recordings.push_back(data / sub);
+  }
+  if (fs::exists(source)) {
+    write_long_bag(source, tmp / "long_drive.bag", 60, rosbag::compression::LZ4);
+    write_long_bag(source, tmp / "long_drive_uncompressed.bag", 60, rosbag::compression::Uncompressed);
+    recordings.push_back(tmp / "long_drive.bag");
+    recordings.push_back(tmp / "long_drive_uncompressed.bag");
+  }
+  std::printf("reading every frame, one core, median pass (file MB/s; points before dropping NaN/zero):\n");
+  for (const fs::path& path : recordings) {
     try {
-      bench_recording(data / sub, budget);
+      bench_recording(path, budget);
     } catch (const std::exception& e) {
-      std::printf("  %-44s %s\n", fs::path(sub).filename().c_str(), e.what());
+      std::printf("  %-44s %s\n", path.filename().c_str(), e.what());
     }
   }
-  bench_odometry(data / "velodyne_reference/bags/hdl32_pcap_lz4.bag", budget);
+  if (fs::exists(source)) bench_odometry(tmp / "long_drive.bag", tmp, budget);
+  fs::remove_all(tmp);
   return 0;
 }

@@ -128,6 +128,7 @@ class McapRecording final : public Recording {
                    options.record_stamps ? ns_to_seconds(refs_[i].log_time)
                                          : cdr_header_stamp(bag_.payload(refs_[i], where, cache_, true), where),
                    where);
+      if (options.on_index) options.on_index(i + 1, refs_.size());
     }
     for (const auto& src : bag_.sources) {
       warnings_.insert(warnings_.end(), src->warnings().begin(), src->warnings().end());

@@ -276,6 +276,7 @@ class SqliteRecording final : public Recording {
                        ? ns_to_seconds(uint64_t(r.timestamp))
                        : cdr_header_stamp(bag_.payload(r.file, r.id, where, blob_, inflated_, true), where),
                    where);
+      if (options.on_index) options.on_index(i + 1, rows_.size());
     }
   }
 
