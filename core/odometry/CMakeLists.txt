@@ -3,6 +3,7 @@ target_sources(canyon_core PRIVATE
   deskew.cpp
   feature_odometry.cpp
   feature_variant.cpp
+  frame_health.cpp
   frame_step.cpp
   odometry.cpp
   params.cpp

@@ -1,6 +1,7 @@
 #pragma once
 // What the odometry reports for one frame: its pose, the registration that gave it, stage times and, for
 // the feature-wise methods, the features and the scan-to-scan stage.
+#include <cstdint>
 #include <string>
 
 #include "core/odometry/stage_times.hpp"
@@ -10,6 +11,14 @@ namespace canyon {
 
 struct FeatureCounts {
   std::size_t sharp = 0, less_sharp = 0, flat = 0, less_flat = 0;
+};
+
+// How far a frame's pose can be trusted (core/odometry/frame_health.hpp).
+enum class FrameVerdict : uint8_t { kOk, kDegenerate, kRecovered, kFailed };
+
+struct FrameHealth {
+  FrameVerdict verdict = FrameVerdict::kOk;
+  std::string reason;  // why it is not ok; empty when it is
 };
 
 struct FrameResult {
@@ -25,6 +34,7 @@ struct FrameResult {
   bool keyframe = false;   // the frame went into the local map
   FeatureCounts features;  // feature-wise methods
   std::string odometry_stop;  // feature-wise methods: why scan-to-scan odometry stopped, or was skipped
+  FrameHealth health;
 };
 
 }  // namespace canyon

@@ -18,13 +18,15 @@ class Odometry {
   // Throws InputError when the scan cannot be used at all (too few points for a point-wise method, a
   // feature-wise method's start-up frames); the odometry is then unchanged, so the caller may skip the
   // scan and go on. A registration that fails or ends at a non-finite pose keeps the prediction.
-  FrameResult add_frame(const PointCloud& scan, double stamp) { return pipeline_->add_frame(scan, stamp); }
+  // The frame carries its health verdict (core/odometry/frame_health.hpp).
+  FrameResult add_frame(const PointCloud& scan, double stamp);
 
   const Trajectory& trajectory() const { return pipeline_->trajectory(); }
   const OdometryParams& params() const { return params_; }
 
  private:
   OdometryParams params_;
+  bool point_wise_ = true;
   std::unique_ptr<OdometryPipeline> pipeline_;
 };
 

@@ -93,6 +93,8 @@ json to_json(const OdometryParams& p) {
       {"scan_to_model", p.scan_to_model},
       {"keyframes", {{"translation", p.keyframes.translation}, {"rotation_deg", p.keyframes.rotation_deg},
                      {"window", p.keyframes.window}}},
+      {"health", {{"min_inlier_ratio", p.health.min_inlier_ratio},
+                  {"min_translation_conditioning", p.health.min_translation_conditioning}}},
       {"loam", {{"fixed", p.loam.fixed}, {"lidar", p.loam.lidar}, {"startup_frames", p.loam.startup_frames},
                 {"deskew", p.loam.deskew},
                 {"floam_map_resolution", p.loam.floam_map_resolution}}},
@@ -102,7 +104,7 @@ json to_json(const OdometryParams& p) {
 void update_from_json(OdometryParams& p, const json& j, const std::string& source) {
   reject_unknown(j, {"method", "downsample", "covariance", "voxel_resolution", "neighbor_voxels",
                      "max_correspondence_distance", "huber_delta", "solver", "ndt", "deskew", "scan_to_model",
-                     "keyframes", "loam"},
+                     "keyframes", "health", "loam"},
                  source, "");
   read(j, "method", p.method, source, "");
   if (j.contains("downsample")) {
@@ -159,6 +161,12 @@ void update_from_json(OdometryParams& p, const json& j, const std::string& sourc
     read(k, "rotation_deg", p.keyframes.rotation_deg, source, "keyframes.");
     read(k, "window", p.keyframes.window, source, "keyframes.");
   }
+  if (j.contains("health")) {
+    const json& h = j["health"];
+    reject_unknown(h, {"min_inlier_ratio", "min_translation_conditioning"}, source, "health.");
+    read(h, "min_inlier_ratio", p.health.min_inlier_ratio, source, "health.");
+    read(h, "min_translation_conditioning", p.health.min_translation_conditioning, source, "health.");
+  }
   if (j.contains("loam")) {
     const json& l = j["loam"];
     reject_unknown(l, {"fixed", "lidar", "startup_frames", "deskew", "floam_map_resolution"}, source, "loam.");
@@ -200,6 +208,10 @@ void validate(const OdometryParams& p) {
   if (!(p.huber_delta >= 0.0f)) fail("huber_delta must be >= 0");
   if (p.solver.max_iterations < 1) fail("solver.max_iterations must be >= 1");
   if (p.keyframes.window < 1) fail("keyframes.window must be >= 1");
+  if (!(p.health.min_inlier_ratio >= 0.0 && p.health.min_inlier_ratio <= 1.0))
+    fail("health.min_inlier_ratio must be in [0, 1]");
+  if (!(p.health.min_translation_conditioning >= 0.0 && p.health.min_translation_conditioning <= 1.0))
+    fail("health.min_translation_conditioning must be in [0, 1]");
   if (p.ndt.search != "default") parse_ndt_search(p.ndt.search);
   if (p.loam.lidar != "hdl32e" && p.loam.lidar != "vlp16" && p.loam.lidar != "hdl64e")
     fail("loam.lidar must be hdl32e, vlp16 or hdl64e, got '" + p.loam.lidar + "'");

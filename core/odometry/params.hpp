@@ -16,6 +16,15 @@ struct KeyframeParams {
   int window = 20;            // keyframes kept in the local map
 };
 
+// Thresholds of the per-frame verdict (core/odometry/frame_health.hpp), measured on canyon's simulator with
+// gicp: frames within 0.2 m / 2 deg of the truth matched >= 77% of their points (5th percentile) on a 2 Hz
+// handheld drive and >= 99% on the canyon preset, failed ones a median 42%. H's translation eigenvalue ratio
+// is 0.0034-0.0039 on every corridor frame and >= 0.108 on every canyon, open and viaduct frame.
+struct HealthParams {
+  double min_inlier_ratio = 0.6;
+  double min_translation_conditioning = 0.02;
+};
+
 // NDT and NDT-OMP (core/registration/ndt_solver.hpp); the voxel size is voxel_resolution (PCL's and
 // ndt_omp's default 1.0 m; the paper's outdoor runs used 3.0 m).
 struct NdtParams {
@@ -49,6 +58,7 @@ struct OdometryParams {
   bool deskew = false;         // undistort each scan from its per-point times, constant velocity
   bool scan_to_model = false;  // register to a local map of keyframes instead of the previous scan
   KeyframeParams keyframes;
+  HealthParams health;
   LoamParams loam;
 };
 

@@ -2,9 +2,11 @@
 
 #include <cerrno>
 #include <cstring>
+#include <map>
 
 #include "core/eval/statistics.hpp"
 #include "core/io/trajectory_io.hpp"
+#include "core/odometry/frame_health.hpp"
 #include "core/types/error.hpp"
 #include "core/version.hpp"
 
@@ -25,7 +27,7 @@ std::string frames_csv_header() {
   std::string h = "frame,stamp,raw_points,points";
   for (const char* s : kStageNames) h += std::string(",") + s + "_ms";
   return h + ",iterations,inliers,error,converged,min_eig_rotation,min_eig_translation,keyframe,stop" +
-         ",sharp,less_sharp,flat,less_flat,odometry_stop\n";
+         ",sharp,less_sharp,flat,less_flat,odometry_stop,verdict,verdict_reason\n";
 }
 
 // CSV's quoting (RFC 4180) for a cell that holds a comma or a quote, such as some stop reasons.
@@ -50,7 +52,10 @@ std::string frames_csv_row(const FrameResult& r) {
   row += buf + (g.stop.empty() ? "-" : csv_cell(g.stop));
   const FeatureCounts& f = r.features;
   std::snprintf(buf, sizeof buf, ",%zu,%zu,%zu,%zu,", f.sharp, f.less_sharp, f.flat, f.less_flat);
-  return row + buf + (r.odometry_stop.empty() ? "-" : csv_cell(r.odometry_stop)) + "\n";
+  row += buf + (r.odometry_stop.empty() ? "-" : csv_cell(r.odometry_stop));
+  row += std::string(",") + verdict_name(r.health.verdict) + "," +
+         (r.health.reason.empty() ? "-" : csv_cell(r.health.reason));
+  return row + "\n";
 }
 
 }  // namespace
@@ -91,6 +96,9 @@ nlohmann::json make_summary(const RunDescription& d, const SequenceRun& run, con
   std::size_t unconverged = 0;  // the first frame has nothing to register to
   for (std::size_t k = 1; k < run.frames.size(); ++k) unconverged += run.frames[k].registration.converged ? 0 : 1;
   j["unconverged_frames"] = unconverged;
+  std::map<std::string, std::size_t> verdicts{{"ok", 0}, {"degenerate", 0}, {"recovered", 0}, {"failed", 0}};
+  for (const FrameResult& f : run.frames) ++verdicts[verdict_name(f.health.verdict)];
+  j["verdicts"] = verdicts;
   const nlohmann::json a = to_json(accuracy);
   if (!a.is_null()) j["accuracy"] = a;
   return j;
