@@ -1,0 +1,15 @@
+# The Python module `canyon` (pybind11): build/python/canyon*.so, for Debian's interpreter, which has numpy
+# (a pyenv python3 earlier on PATH may lack it). -DPython3_EXECUTABLE=... picks another.
+set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "the interpreter the canyon module is built for")
+find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module NumPy)
+find_package(pybind11 2.6 CONFIG REQUIRED)
+
+# NO_EXTRAS: no LTO or stripping; the work is in the canyon libraries, compiled as for the CLI.
+pybind11_add_module(canyon_python MODULE NO_EXTRAS
+  canyon_module.cpp
+  arrays.cpp
+  io_bindings.cpp
+)
+target_link_libraries(canyon_python PRIVATE canyon)
+set_target_properties(canyon_python PROPERTIES OUTPUT_NAME canyon LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
+
