@@ -16,4 +16,5 @@ PYBIND11_MODULE(canyon, m) {
   m.attr("__version__") = canyon::version();
   m.def("methods", &canyon::method_names, "The registered methods' names, as `canyon methods` lists them.");
   canyon::python::bind_io(m);
+  canyon::python::bind_registration(m);
 }
