@@ -17,4 +17,6 @@ PYBIND11_MODULE(canyon, m) {
   m.def("methods", &canyon::method_names, "The registered methods' names, as `canyon methods` lists them.");
   canyon::python::bind_io(m);
   canyon::python::bind_registration(m);
+  py::module_ eval = m.def_submodule("eval");
+  canyon::python::bind_eval(eval);
 }
