@@ -11,7 +11,8 @@ pybind11_add_module(canyon_python MODULE NO_EXTRAS
   io_bindings.cpp
   registration_bindings.cpp
   eval_bindings.cpp
+  sim_bindings.cpp
 )
-target_link_libraries(canyon_python PRIVATE canyon)
+target_link_libraries(canyon_python PRIVATE canyon canyon_sim)
 set_target_properties(canyon_python PROPERTIES OUTPUT_NAME canyon LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
 

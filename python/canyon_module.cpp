@@ -17,6 +17,7 @@ PYBIND11_MODULE(canyon, m) {
   m.def("methods", &canyon::method_names, "The registered methods' names, as `canyon methods` lists them.");
   canyon::python::bind_io(m);
   canyon::python::bind_registration(m);
+  canyon::python::bind_sim(m);
   py::module_ eval = m.def_submodule("eval");
   canyon::python::bind_eval(eval);
 }
