@@ -16,3 +16,10 @@ pybind11_add_module(canyon_python MODULE NO_EXTRAS
 target_link_libraries(canyon_python PRIVATE canyon canyon_sim)
 set_target_properties(canyon_python PROPERTIES OUTPUT_NAME canyon LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
 
+if(CANYON_BUILD_TESTS)
+  # The tests compare with the CLI, so they run it: the build's own.
+  add_test(NAME python_bindings
+           COMMAND ${Python3_EXECUTABLE} -m pytest -q -rs -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+  set_tests_properties(python_bindings PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;OMP_NUM_THREADS=2;CANYON_CLI=$<TARGET_FILE:canyon_cli>")
+endif()
