@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(build-essential cmake ninja-build git pkg-config libeigen3-dev libnanoflann-dev libcli11-dev
           nlohmann-json3-dev robin-map-dev liblzf-dev libembree-dev libgtest-dev python3-matplotlib python3-numpy
           snakemake librosbag-storage-dev libpcap-dev libsqlite3-dev libyaml-cpp-dev libzstd-dev liblz4-dev
-          libbz2-dev zlib1g-dev python3-rosbag python3-sensor-msgs)
+          libbz2-dev zlib1g-dev python3-rosbag python3-sensor-msgs pybind11-dev python3-dev python3-pytest)
 if [[ "${1:-}" == "--bench" ]]; then
   packages+=(libpcl-dev python3-matplotlib python3-numpy snakemake)
 fi

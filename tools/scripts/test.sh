@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
-# The README's test command: installs what is missing, builds, and runs every test on 2 OpenMP threads.
+# The README's test command: installs what is missing, builds (with the Python module), and runs every test on 2
+# OpenMP threads.
 # Real-scan tests read ../shared/data (beside the repository) when it exists and skip otherwise.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 "$root/tools/scripts/install_deps.sh"
-"$root/tools/scripts/build.sh" "$@"
+"$root/tools/scripts/build.sh" -DCANYON_PYTHON=ON "$@"
 if [[ -z "${CANYON_DATA:-}" && -d "$root/../shared/data" ]]; then
   export CANYON_DATA=$(cd "$root/../shared/data" && pwd)
 fi
