@@ -199,9 +199,11 @@ void write_long_bag(const fs::path& source, const fs::path& out, std::size_t fra
   }
 }
 
-void bench_odometry(const fs::path& bag, const fs::path& dir, double budget) {
+// Odometry from each bag and from PCD files of the same scans, taking turns in every round; the ratios are
+// medians of each round's ratio, which the machine's load moves less than the times themselves.
+void bench_odometry(const std::vector<fs::path>& bags, const fs::path& dir, double budget) {
   fs::create_directories(dir / "pcd");
-  const auto recording = open_recording(bag);
+  const auto recording = open_recording(bags[0]);
   std::string times;
   for (std::size_t i = 0; i < recording->size(); ++i) {
     char name[32];
@@ -212,24 +214,30 @@ void bench_odometry(const fs::path& bag, const fs::path& dir, double budget) {
   FILE* f = std::fopen((dir / "pcd" / "times.txt").c_str(), "w");
   std::fputs(times.c_str(), f);
   std::fclose(f);
-  std::vector<double> bag_open, bag_run, bag_all, pcd_open, pcd_run, pcd_all;
+  std::vector<fs::path> sources = bags;
+  sources.push_back(dir / "pcd");
+  std::vector<std::vector<OdometryTime>> runs(sources.size());
   const auto start = Clock::now();
-  while (seconds_since(start) < 2 * budget || bag_all.size() < 3) {
-    const OdometryTime b = odometry_seconds(bag), p = odometry_seconds(dir / "pcd");
-    bag_open.push_back(b.open);
-    bag_run.push_back(b.run);
-    bag_all.push_back(b.open + b.run);
-    pcd_open.push_back(p.open);
-    pcd_run.push_back(p.run);
-    pcd_all.push_back(p.open + p.run);
+  while (seconds_since(start) < 2 * budget || runs[0].size() < 3) {
+    for (std::size_t s = 0; s < sources.size(); ++s) runs[s].push_back(odometry_seconds(sources[s]));
   }
-  std::printf("\nodometry (gicp, 2 threads, %zu frames), median of %zu interleaved runs:   open + run = total\n",
-              recording->size(), bag_all.size());
-  std::printf("  from %-36s %7.1f + %7.1f = %7.1f ms\n", bag.filename().c_str(), 1e3 * median(bag_open),
-              1e3 * median(bag_run), 1e3 * median(bag_all));
-  std::printf("  from a directory of binary PCD files %7.1f + %7.1f = %7.1f ms   bag / PCD: run %.3f, total %.3f\n",
-              1e3 * median(pcd_open), 1e3 * median(pcd_run), 1e3 * median(pcd_all), median(bag_run) / median(pcd_run),
-              median(bag_all) / median(pcd_all));
+  std::printf("\nodometry (gicp, 2 threads, %zu frames), median of %zu interleaved rounds:  open + run = total\n",
+              recording->size(), runs[0].size());
+  for (std::size_t s = 0; s < sources.size(); ++s) {
+    std::vector<double> open, run, total, ratio;
+    for (std::size_t k = 0; k < runs[s].size(); ++k) {
+      open.push_back(runs[s][k].open);
+      run.push_back(runs[s][k].run);
+      total.push_back(runs[s][k].open + runs[s][k].run);
+      ratio.push_back(total.back() / (runs.back()[k].open + runs.back()[k].run));
+    }
+    const bool pcd = s + 1 == sources.size();
+    std::printf("  %-38s %7.1f + %7.1f = %7.1f ms", pcd ? "PCD files (binary)" : sources[s].filename().c_str(),
+                1e3 * median(open), 1e3 * median(run), 1e3 * median(total));
+    if (!pcd) std::printf("   / PCD: %.3f (rounds %.3f-%.3f)", median(ratio), *std::min_element(ratio.begin(), ratio.end()),
+                          *std::max_element(ratio.begin(), ratio.end()));
+    std::printf("\n");
+  }
 }
 
 }  // namespace
@@ -263,7 +271,7 @@ int main(int argc, char** argv) {
       std::printf("  %-44s %s\n", path.filename().c_str(), e.what());
     }
   }
-  if (fs::exists(source)) bench_odometry(tmp / "long_drive.bag", tmp, budget);
+  if (fs::exists(source)) bench_odometry({tmp / "long_drive.bag", tmp / "long_drive_uncompressed.bag"}, tmp, budget);
   fs::remove_all(tmp);
   return 0;
 }
