@@ -1,12 +1,11 @@
 // How fast canyon reads recordings, on one core, beside what it reads them with. For each recording in the
-// data folder: every frame through Recording::read (decode, unusable points dropped), as MB/s of the file and of
-// the point data, and points/s. For the ROS 1 bags, rosbag_storage's own raw message read alone (the
-// library canyon uses: the floor of any reader built on it), interleaved with canyon's reads. Then odometry
-// (gicp, 2 threads) straight from the lz4 bag beside the same run from a directory of PCD files holding the
-// same scans, opening included, interleaved.
-// That drive is long enough for opening and first reads to weigh as on a real recording: the lz4 bag's 5 scans
-// played forth and back to 60 frames, written by rosbag_storage itself (lz4 chunks, and uncompressed for the
-// read rates) with fresh stamps.
+// data folder: every frame through Recording::read (decode, unusable points dropped), as MB/s of the file and
+// points/s. For the ROS 1 bags, rosbag_storage's own raw message read alone (the library canyon uses: the floor
+// of any reader built on it), interleaved with canyon's reads. Then odometry (gicp, 2 threads) straight from an
+// lz4 and an uncompressed bag beside the same run from a directory of PCD files holding the same scans,
+// opening included, interleaved. Those bags are long enough for opening and first reads to weigh as on a real
+// recording: the lz4 bag's 5 scans played forth and back to 60 frames, written by rosbag_storage itself with
+// fresh stamps.
 // Usage: bench_recordings [DATA_DIR] [SECONDS_PER_MEASUREMENT]
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
