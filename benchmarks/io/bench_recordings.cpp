@@ -1,11 +1,11 @@
 // How fast canyon reads recordings, on one core, beside what it reads them with. For each recording in the
-// data folder: every frame through Recording::read (decode, unusable points dropped), as MB/s of the file and of
-// the point data, and points/s. For the ROS 1 bags, rosbag_storage's own raw message read alone (the
-// library canyon uses: the floor of any reader built on it), interleaved with canyon's reads. Then odometry
-// (gicp, 2 threads) straight from the lz4 bag beside the same run from a directory of PCD files holding the
-// same scans, opening included, interleaved.
-// The drive for that is long enough for opening to count as it does on a real recording: the lz4 bag's 5
-// scans played forth and back to 60 frames, written by rosbag_storage itself with lz4 chunks and fresh stamps.
+// data folder: every frame through Recording::read (decode, unusable points dropped), as MB/s of the file and
+// points/s. For the ROS 1 bags, rosbag_storage's own raw message read alone (the library canyon uses: the floor
+// of any reader built on it), interleaved with canyon's reads. Then odometry (gicp, 2 threads) straight from an
+// lz4 and an uncompressed bag beside the same run from a directory of PCD files holding the same scans,
+// opening included, interleaved. Those bags are long enough for opening and first reads to weigh as on a real
+// recording: the lz4 bag's 5 scans played forth and back to 60 frames, written by rosbag_storage itself with
+// fresh stamps.
 // Usage: bench_recordings [DATA_DIR] [SECONDS_PER_MEASUREMENT]
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
@@ -82,8 +82,13 @@ struct Pass {
   std::size_t points = 0, payload_bytes = 0;
 };
 
-// One pass over every frame of an opened recording.
-Pass read_all(const Recording& recording) {
+// One pass over every frame of a freshly opened recording, so that no chunk is still cached from the last pass or
+// from the opening's header-stamp pass (record stamps: the opening decodes nothing). The opening is not timed.
+Pass read_all(const fs::path& path) {
+  RecordingOptions options;
+  options.record_stamps = true;
+  const auto recording_ptr = open_recording(path, options);
+  const Recording& recording = *recording_ptr;
   Pass p;
   const auto t = Clock::now();
   for (std::size_t i = 0; i < recording.size(); ++i) {
@@ -111,6 +116,15 @@ Pass read_raw(const rosbag::Bag& bag) {
   return p;
 }
 
+// A file's size, or the sum of a rosbag2 directory's files.
+std::uintmax_t bytes_of(const fs::path& path) {
+  std::error_code ec;
+  if (!fs::is_directory(path)) return fs::file_size(path, ec);
+  std::uintmax_t n = 0;
+  for (const auto& e : fs::directory_iterator(path)) n += e.is_regular_file() ? e.file_size() : 0;
+  return n;
+}
+
 void bench_recording(const fs::path& path, double budget) {
   if (!fs::exists(path)) {
     std::printf("  %-44s (not in the data folder)\n", path.filename().c_str());
@@ -124,15 +138,14 @@ void bench_recording(const fs::path& path, double budget) {
   Pass pass, raw;
   const auto start = Clock::now();
   while (seconds_since(start) < budget || canyon_s.size() < 3) {
-    pass = read_all(*recording);
+    pass = read_all(path);
     canyon_s.push_back(pass.seconds);
     if (ros1) {
       raw = read_raw(bag);
       raw_s.push_back(raw.seconds);
     }
   }
-  std::error_code ec;
-  const double file_mb = double(fs::is_directory(path) ? 0 : fs::file_size(path, ec)) / 1e6;
+  const double file_mb = double(bytes_of(path)) / 1e6;
   const double t = median(canyon_s);
   std::printf("  %-44s %3zu frames %7.2f MB  %8.2f ms  %8.0f MB/s  %6.2f Mpoints/s", path.filename().c_str(),
               recording->size(), file_mb, 1e3 * t, file_mb / t, double(pass.points) / t / 1e6);
@@ -162,7 +175,8 @@ OdometryTime odometry_seconds(const fs::path& sequence_path) {
 }
 
 // The source's messages forth and back, `frames` of them, 0.1 s apart, header stamps rewritten.
-void write_long_bag(const fs::path& source, const fs::path& out, std::size_t frames) {
+void write_long_bag(const fs::path& source, const fs::path& out, std::size_t frames,
+                    rosbag::compression::CompressionType compression) {
   rosbag::Bag in(source.string());
   std::vector<std::string> scans;
   for (const rosbag::MessageInstance& m : rosbag::View(in)) {
@@ -172,7 +186,7 @@ void write_long_bag(const fs::path& source, const fs::path& out, std::size_t fra
     scans.push_back(std::move(bytes));
   }
   rosbag::Bag bag(out.string(), rosbag::bagmode::Write);
-  bag.setCompression(rosbag::compression::LZ4);
+  bag.setCompression(compression);
   const std::size_t period = 2 * (scans.size() - 1);
   for (std::size_t f = 0; f < frames; ++f) {
     const std::size_t k = f % period < scans.size() ? f % period : period - f % period;
@@ -184,14 +198,11 @@ void write_long_bag(const fs::path& source, const fs::path& out, std::size_t fra
   }
 }
 
-void bench_odometry(const fs::path& source, double budget) {
-  if (!fs::exists(source)) return;
-  const fs::path dir = fs::temp_directory_path() / "canyon_bench_recordings";
-  fs::remove_all(dir);
+// Odometry from each bag and from PCD files of the same scans, taking turns in every round; the ratios are
+// medians of each round's ratio, which the machine's load moves less than the times themselves.
+void bench_odometry(const std::vector<fs::path>& bags, const fs::path& dir, double budget) {
   fs::create_directories(dir / "pcd");
-  const fs::path bag = dir / "long_drive.bag";
-  write_long_bag(source, bag, 60);
-  const auto recording = open_recording(bag);
+  const auto recording = open_recording(bags[0]);
   std::string times;
   for (std::size_t i = 0; i < recording->size(); ++i) {
     char name[32];
@@ -202,25 +213,30 @@ void bench_odometry(const fs::path& source, double budget) {
   FILE* f = std::fopen((dir / "pcd" / "times.txt").c_str(), "w");
   std::fputs(times.c_str(), f);
   std::fclose(f);
-  std::vector<double> bag_open, bag_run, bag_all, pcd_open, pcd_run, pcd_all;
+  std::vector<fs::path> sources = bags;
+  sources.push_back(dir / "pcd");
+  std::vector<std::vector<OdometryTime>> runs(sources.size());
   const auto start = Clock::now();
-  while (seconds_since(start) < 2 * budget || bag_all.size() < 3) {
-    const OdometryTime b = odometry_seconds(bag), p = odometry_seconds(dir / "pcd");
-    bag_open.push_back(b.open);
-    bag_run.push_back(b.run);
-    bag_all.push_back(b.open + b.run);
-    pcd_open.push_back(p.open);
-    pcd_run.push_back(p.run);
-    pcd_all.push_back(p.open + p.run);
+  while (seconds_since(start) < 2 * budget || runs[0].size() < 3) {
+    for (std::size_t s = 0; s < sources.size(); ++s) runs[s].push_back(odometry_seconds(sources[s]));
   }
-  std::printf("\nodometry (gicp, 2 threads, %zu frames), median of %zu interleaved runs:   open + run = total\n",
-              recording->size(), bag_all.size());
-  std::printf("  from %-36s %7.1f + %7.1f = %7.1f ms\n", bag.filename().c_str(), 1e3 * median(bag_open),
-              1e3 * median(bag_run), 1e3 * median(bag_all));
-  std::printf("  from a directory of binary PCD files %7.1f + %7.1f = %7.1f ms   bag / PCD: run %.3f, total %.3f\n",
-              1e3 * median(pcd_open), 1e3 * median(pcd_run), 1e3 * median(pcd_all), median(bag_run) / median(pcd_run),
-              median(bag_all) / median(pcd_all));
-  fs::remove_all(dir);
+  std::printf("\nodometry (gicp, 2 threads, %zu frames), median of %zu interleaved rounds:  open + run = total\n",
+              recording->size(), runs[0].size());
+  for (std::size_t s = 0; s < sources.size(); ++s) {
+    std::vector<double> open, run, total, ratio;
+    for (std::size_t k = 0; k < runs[s].size(); ++k) {
+      open.push_back(runs[s][k].open);
+      run.push_back(runs[s][k].run);
+      total.push_back(runs[s][k].open + runs[s][k].run);
+      ratio.push_back(total.back() / (runs.back()[k].open + runs.back()[k].run));
+    }
+    const bool pcd = s + 1 == sources.size();
+    std::printf("  %-38s %7.1f + %7.1f = %7.1f ms", pcd ? "PCD files (binary)" : sources[s].filename().c_str(),
+                1e3 * median(open), 1e3 * median(run), 1e3 * median(total));
+    if (!pcd) std::printf("   / PCD: %.3f (rounds %.3f-%.3f)", median(ratio), *std::min_element(ratio.begin(), ratio.end()),
+                          *std::max_element(ratio.begin(), ratio.end()));
+    std::printf("\n");
+  }
 }
 
 }  // namespace
@@ -230,16 +246,31 @@ int main(int argc, char** argv) {
   using namespace canyon::bench;
   const fs::path data = data_root(argc, argv);
   const double budget = argc > 2 ? std::atof(argv[2]) : 1.0;
-  std::printf("reading every frame, one core, median pass (file MB/s; points before dropping NaN/zero):\n");
+  const fs::path tmp = fs::temp_directory_path() / "canyon_bench_recordings";
+  fs::remove_all(tmp);
+  fs::create_directories(tmp);
+  const fs::path source = data / "velodyne_reference/bags/hdl32_pcap_lz4.bag";
+  std::vector<fs::path> recordings;
   for (const char* sub : {"velodyne_reference/bags/hdl32_pair.bag", "velodyne_reference/bags/hdl32_pcap_lz4.bag",
                           "ros2_bags/hdl32_pcap_2scans.mcap", "ros2_bags/hdl32_pcap_1scan_zstd.mcap",
                           "ros2_bags/hdl32_pcap_2scans_sqlite3", "velodyne_ouster_pcaps/hdl32_example.pcap"}) {
+    recordings.push_back(data / sub);
+  }
+  if (fs::exists(source)) {
+    write_long_bag(source, tmp / "long_drive.bag", 60, rosbag::compression::LZ4);
+    write_long_bag(source, tmp / "long_drive_uncompressed.bag", 60, rosbag::compression::Uncompressed);
+    recordings.push_back(tmp / "long_drive.bag");
+    recordings.push_back(tmp / "long_drive_uncompressed.bag");
+  }
+  std::printf("reading every frame, one core, median pass (file MB/s; points before dropping NaN/zero):\n");
+  for (const fs::path& path : recordings) {
     try {
-      bench_recording(data / sub, budget);
+      bench_recording(path, budget);
     } catch (const std::exception& e) {
-      std::printf("  %-44s %s\n", fs::path(sub).filename().c_str(), e.what());
+      std::printf("  %-44s %s\n", path.filename().c_str(), e.what());
     }
   }
-  bench_odometry(data / "velodyne_reference/bags/hdl32_pcap_lz4.bag", budget);
+  if (fs::exists(source)) bench_odometry({tmp / "long_drive.bag", tmp / "long_drive_uncompressed.bag"}, tmp, budget);
+  fs::remove_all(tmp);
   return 0;
 }
