@@ -23,3 +23,4 @@ find_library(CANYON_ROSBAG_ENCRYPTION_PLUGINS rosbag_default_encryption_plugins 
 target_compile_definitions(fuzz_ros1_bag PRIVATE CANYON_FUZZ_PRELOAD="${CANYON_ROSBAG_ENCRYPTION_PLUGINS}")
 target_link_libraries(fuzz_ros1_bag PRIVATE ${CMAKE_DL_LIBS})
 canyon_fuzz_target(fuzz_velodyne_pcap fuzz_recording.cpp .pcap)
+canyon_fuzz_target(fuzz_mcap fuzz_recording.cpp .mcap)

@@ -209,6 +209,10 @@ def real_seeds(data):
     add("fuzz_kitti_bin", "kitti_hdl64_seq8/velodyne/000000.bin", lambda p: open(p, "rb").read(16 * POINTS))
     for name in ["hdl32_example.pcap", "velodyne_vlp16.pcap", "velodyne_vlp32.pcap"]:
         add("fuzz_velodyne_pcap", "velodyne_ouster_pcaps/" + name, cut_pcap)
+    # Their first 64 KB: the header, schema and channel records and the start of a chunk (no small MCAP is written
+    # here yet, so the fuzzer starts from cut files).
+    for name in ["hdl32_pcap_1scan_zstd.mcap", "hdl32_pcap_2scans.mcap"]:
+        add("fuzz_mcap", "ros2_bags/" + name, lambda p: open(p, "rb").read(1 << 16))
     for name in ["KITTI_00_gt.txt", "KITTI_00_ORB.txt", "fr2_desk_groundtruth.txt", "fr2_desk_ORB.txt"]:
         add("fuzz_trajectory", "evo_trajectories/" + name, lambda p: head_lines(p, 6))
     add("fuzz_trajectory", "evo_trajectories/KITTI_00_calib_Tr.txt", lambda p: open(p, "rb").read())

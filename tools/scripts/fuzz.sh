@@ -10,7 +10,8 @@ root=$(cd "$(dirname "$0")/../.." && pwd)
 if [[ -z "${CANYON_DATA:-}" && -d "$root/../shared/data" ]]; then
   export CANYON_DATA=$(cd "$root/../shared/data" && pwd)
 fi
-targets=(fuzz_pcd fuzz_ply fuzz_kitti_bin fuzz_trajectory fuzz_times_txt fuzz_config fuzz_ros1_bag fuzz_velodyne_pcap)
+targets=(fuzz_pcd fuzz_ply fuzz_kitti_bin fuzz_trajectory fuzz_times_txt fuzz_config fuzz_ros1_bag fuzz_velodyne_pcap
+         fuzz_mcap)
 build="$root/build-fuzz"
 cmake -S "$root" -B "$build" -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCANYON_FUZZ=ON \
       -DCANYON_CUDA=OFF -DCANYON_BUILD_TESTS=OFF -DCANYON_BUILD_BENCHMARKS=OFF >/dev/null
