@@ -143,6 +143,59 @@ def velodyne_pcap(product, period_us, blocks_per_turn, packets=8, dual=False, li
     return b"".join(out)
 
 
+def cdr_pointcloud2(n, sec):
+    """sensor_msgs/msg/PointCloud2 in little-endian CDR: x y z intensity F4, ring U2 at 16, time F4 at 18."""
+    out = bytearray()
+
+    def put(fmt, *v):
+        while len(out) % struct.calcsize(fmt[-1]):  # CDR aligns each number to its size
+            out.append(0)
+        out.extend(struct.pack("<" + fmt, *v))
+
+    def text(t):
+        put("I", len(t) + 1)
+        out.extend(t.encode() + b"\0")
+
+    put("iI", sec, 5000)
+    text("velodyne")
+    put("II", 1, n)
+    fields = [("x", 0, 7), ("y", 4, 7), ("z", 8, 7), ("intensity", 12, 7), ("ring", 16, 4), ("time", 18, 7)]
+    put("I", len(fields))
+    for name, offset, datatype in fields:
+        text(name)
+        put("I", offset)
+        put("B", datatype)
+        put("I", 1)
+    put("B", 0)
+    put("II", 22, 22 * n)
+    data = b"".join(struct.pack("<ffffHf", k + 1.0, 2.0 * k, -0.5 * k, k % 100, k % 32, k * 1e-5) for k in range(n))
+    put("I", len(data))
+    out.extend(data)
+    put("B", 1)
+    return b"\x00\x01\x00\x00" + bytes(out)
+
+
+def mcap(chunked):
+    """An MCAP file of two PointCloud2 messages, in one uncompressed chunk or in the data section, no summary."""
+    def record(op, content):
+        return bytes([op]) + struct.pack("<Q", len(content)) + content
+
+    def text(t):
+        return struct.pack("<I", len(t)) + t
+
+    magic = b"\x89MCAP0\r\n"
+    schema = record(0x03, struct.pack("<H", 1) + text(b"sensor_msgs/msg/PointCloud2") + text(b"ros2msg") + text(b""))
+    channel = record(0x04, struct.pack("<HH", 1, 1) + text(b"/points") + text(b"cdr") + struct.pack("<I", 0))
+    messages = b"".join(record(0x05, struct.pack("<HIQQ", 1, k, t, t) + cdr_pointcloud2(6, 1700000000 + k))
+                        for k, t in enumerate([1700000000 * 10**9, 1700000000 * 10**9 + 10**8]))
+    data = schema + channel + messages
+    if chunked:
+        data = record(0x06, struct.pack("<QQQI", 0, 0, len(data), 0) + text(b"") + struct.pack("<Q", len(data)) + data)
+    header = record(0x01, text(b"ros2") + text(b"canyon fuzz"))
+    footer = record(0x0F, struct.pack("<I", 0)) + record(0x02, struct.pack("<QQI", 0, 0, 0))
+    return magic + header + data + footer + magic
+
+
 def written_scans():
     pcd_ascii = (b"# written\nVERSION 0.7\nFIELDS x y z intensity ring t _ label\nSIZE 4 4 8 1 2 4 1 1\n"
                  b"TYPE F F F U U U U U\nCOUNT 1 1 1 1 1 1 3 1\nWIDTH 3\nHEIGHT 1\nPOINTS 3\nDATA ascii\n"
@@ -209,10 +262,9 @@ def real_seeds(data):
     add("fuzz_kitti_bin", "kitti_hdl64_seq8/velodyne/000000.bin", lambda p: open(p, "rb").read(16 * POINTS))
     for name in ["hdl32_example.pcap", "velodyne_vlp16.pcap", "velodyne_vlp32.pcap"]:
         add("fuzz_velodyne_pcap", "velodyne_ouster_pcaps/" + name, cut_pcap)
-    # Their first 64 KB: the header, schema and channel records and the start of a chunk (no small MCAP is written
-    # here yet, so the fuzzer starts from cut files).
+    # Their first 16 KB: the header, schema and channel records and the start of a (zstd) chunk.
     for name in ["hdl32_pcap_1scan_zstd.mcap", "hdl32_pcap_2scans.mcap"]:
-        add("fuzz_mcap", "ros2_bags/" + name, lambda p: open(p, "rb").read(1 << 16))
+        add("fuzz_mcap", "ros2_bags/" + name, lambda p: open(p, "rb").read(1 << 14))
     for name in ["KITTI_00_gt.txt", "KITTI_00_ORB.txt", "fr2_desk_groundtruth.txt", "fr2_desk_ORB.txt"]:
         add("fuzz_trajectory", "evo_trajectories/" + name, lambda p: head_lines(p, 6))
     add("fuzz_trajectory", "evo_trajectories/KITTI_00_calib_Tr.txt", lambda p: open(p, "rb").read())
@@ -260,6 +312,7 @@ def main(out):
     data = os.environ.get("CANYON_DATA", "")
     seeds = {}
     for source in [written_scans(), written_text(), {"fuzz_velodyne_pcap": written_pcaps()},
+                   {"fuzz_mcap": [mcap(chunked=True), mcap(chunked=False)]},
                    real_seeds(data) if data else {}]:
         for target, inputs in source.items():
             seeds.setdefault(target, []).extend(inputs)

@@ -13,7 +13,9 @@ if [[ -z "${CANYON_DATA:-}" && -d "$root/../shared/data" ]]; then
   export CANYON_DATA=$(cd "$root/../shared/data" && pwd)
 fi
 export OMP_NUM_THREADS=2
-common=(-G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCANYON_CUDA=OFF -DCANYON_BUILD_BENCHMARKS=OFF)
+# Release as the normal build, so that the tests' numbers are the ones it checks (-O2 contracts other
+# multiply-adds, and a test of an exact zero then fails); -g for the findings' stacks.
+common=(-G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS=-g -DCANYON_CUDA=OFF -DCANYON_BUILD_BENCHMARKS=OFF)
 
 if [[ " $steps " == *" asan "* ]]; then
   # Left out, as under ASan each takes minutes: the long simulated drives and thread-count comparisons of the
