@@ -40,7 +40,8 @@ struct McapBag {
   std::vector<std::pair<std::string, std::vector<const ChannelIndex*>>> topics() const {
     std::vector<std::pair<std::string, std::vector<const ChannelIndex*>>> out;
     for (const auto& s : sources) {
-      for (const auto& [id, ch] : s->channels()) {
+      for (const auto& entry : s->channels()) {
+        const ChannelIndex& ch = entry.second;  // a named reference: C++17 lambdas cannot capture structured bindings
         auto it = std::find_if(out.begin(), out.end(), [&](const auto& t) { return t.first == ch.topic; });
         if (it == out.end()) it = out.insert(out.end(), {ch.topic, {}});
         it->second.push_back(&ch);
