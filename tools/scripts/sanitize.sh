@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The tests under sanitizers, each in its own build folder:
-#   build-asan  GCC, ASan + UBSan (findings abort): the test suite but its slowest tests (below), on 2 OpenMP threads.
+#   build-asan  GCC, ASan + UBSan (findings abort): the test suite but the few listed below, on 2 OpenMP threads.
 #   build-tsan  clang, TSan, with LLVM's OpenMP runtime and its Archer tool (libarcher.so, from libomp-14-dev), which
 #               tells TSan how OpenMP orders threads: the tests of the OpenMP code paths. GCC's libgomp is not
 #               built with TSan, so TSan would take its barriers for races.
@@ -18,16 +18,19 @@ export OMP_NUM_THREADS=2
 common=(-G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS=-g -DCANYON_CUDA=OFF -DCANYON_BUILD_BENCHMARKS=OFF)
 
 if [[ " $steps " == *" asan "* ]]; then
-  # Left out, as under ASan each takes minutes: the long simulated drives and thread-count comparisons of the
-  # odometry (their code runs in the shorter tests too), the bench workflow (snakemake around the same binaries),
-  # and the install test (it builds an example against the installed, uninstrumented package).
-  slow='FeatureOdometry\.(TracksASimulatedCanyonDriveNearGicp|UnusableScansKeepThePredictionWithAReason|PosesAreBitIdenticalForOneTwoAndThreeThreads)'
-  slow+='|Determinism\.PosesBitIdenticalForAnyThreadCount|BenchMatrix\.(WorkflowOnTwoCoresGivesTheSameReport|BenchWritesTablesSummaryAndFigures)'
-  slow+='|Drift\.ScanToModelDriftsLessThanScanToScan|FeatureRealPair\.|FeatureMap\.TimingOf|install_and_build_example'
+  # Left out: as under ASan each takes minutes, the long simulated drives and thread-count comparisons of the
+  # odometry (their code runs in the shorter tests too) and the bench workflow (snakemake around the same binaries);
+  # the install test (it builds an example against the installed, uninstrumented package), and the PCL comparison:
+  # PCL's uninstrumented libraries allocate Eigen blocks with plain malloc, which Eigen under ASan frees as its own
+  # aligned blocks (Memory.h turns glibc's aligned malloc off under __SANITIZE_ADDRESS__): a mismatch ASan reports.
+  left_out='FeatureOdometry\.(TracksASimulatedCanyonDriveNearGicp|UnusableScansKeepThePredictionWithAReason|PosesAreBitIdenticalForOneTwoAndThreeThreads)'
+  left_out+='|Determinism\.PosesBitIdenticalForAnyThreadCount|BenchMatrix\.(WorkflowOnTwoCoresGivesTheSameReport|BenchWritesTablesSummaryAndFigures)'
+  left_out+='|Drift\.ScanToModelDriftsLessThanScanToScan|FeatureRealPair\.|FeatureMap\.TimingOf|install_and_build_example'
+  left_out+='|NdtAgainstPcl\.'
   cmake -S "$root" -B "$root/build-asan" "${common[@]}" -DCANYON_SANITIZE=address,undefined >/dev/null
   cmake --build "$root/build-asan" --parallel "$(nproc)"
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
-    ctest --test-dir "$root/build-asan" --output-on-failure --timeout 900 -j 2 -E "$slow"
+    ctest --test-dir "$root/build-asan" --output-on-failure --timeout 900 -j 2 -E "$left_out"
 fi
 
 if [[ " $steps " == *" tsan "* ]]; then
