@@ -13,9 +13,12 @@ if [[ -z "${CANYON_DATA:-}" && -d "$root/../shared/data" ]]; then
   export CANYON_DATA=$(cd "$root/../shared/data" && pwd)
 fi
 export OMP_NUM_THREADS=2
-# Release as the normal build, so that the tests' numbers are the ones it checks (-O2 contracts other
-# multiply-adds, and a test of an exact zero then fails); -g for the findings' stacks.
-common=(-G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS=-g -DCANYON_CUDA=OFF -DCANYON_BUILD_BENCHMARKS=OFF)
+# -O1, as the sanitizers' documentation advises: GCC at -O3 with ASan and UBSan together takes 14 minutes for
+# one Eigen-heavy file (feature_solver.cpp; 2.3 min at -O1, 1 min with either sanitizer alone), which would not
+# fit CI's 90 minutes on 2 cores. -O1 forms no fused multiply-adds, so values the tests compare exactly agree
+# with one another as they do in the normal build. -g for the findings' stacks.
+common=(-G Ninja -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -g -DNDEBUG" -DCANYON_CUDA=OFF
+        -DCANYON_BUILD_BENCHMARKS=OFF)
 
 if [[ " $steps " == *" asan "* ]]; then
   # Left out: as under ASan each takes minutes, the long simulated drives and thread-count comparisons of the
