@@ -8,6 +8,7 @@ target_sources(canyon_core PRIVATE
   odometry.cpp
   params.cpp
   point_odometry.cpp
+  recovery.cpp
   register_scans.cpp
   run_accuracy.cpp
   run_outputs.cpp

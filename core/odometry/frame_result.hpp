@@ -21,6 +21,13 @@ struct FrameHealth {
   std::string reason;  // why it is not ok; empty when it is
 };
 
+// The re-registration of a frame that failed its health check (core/odometry/recovery.hpp).
+struct RecoveryReport {
+  int hypotheses = 0;      // tried; 0 when the frame needed no recovery
+  double ms = 0.0;         // also counted in times.optimize
+  std::string hypothesis;  // the best one's name
+};
+
 struct FrameResult {
   std::size_t index = 0;  // frames added before this one; run_sequence sets the scan's index in the sequence
   double stamp = 0.0;
@@ -35,6 +42,7 @@ struct FrameResult {
   FeatureCounts features;  // feature-wise methods
   std::string odometry_stop;  // feature-wise methods: why scan-to-scan odometry stopped, or was skipped
   FrameHealth health;
+  RecoveryReport recovery;
 };
 
 }  // namespace canyon

@@ -57,9 +57,14 @@ FrameOutcome FrameStep::run(const PointCloud& scan, const BackendTarget* target,
   out.times.preprocess = stage.lap();
   if (method_.needs_covariances) backend_.estimate_covariances(*out.cloud, params_.covariance);
   out.times.features = stage.lap();
-  if (target) out.registration = align(backend_, *target, *out.cloud, guess, registration_);
+  if (target) out.registration = align(*target, *out.cloud, guess);
   out.times.optimize = stage.lap();
   return out;
+}
+
+RegistrationResult FrameStep::align(const BackendTarget& target, const BackendCloud& cloud,
+                                    const Eigen::Isometry3d& guess) const {
+  return canyon::align(backend_, target, cloud, guess, registration_);
 }
 
 std::unique_ptr<BackendTarget> FrameStep::target(const std::vector<TargetPart>& parts) const {

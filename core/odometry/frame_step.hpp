@@ -31,6 +31,8 @@ class FrameStep {
 
   // Throws InputError when the scan is too small for the method after downsampling.
   FrameOutcome run(const PointCloud& scan, const BackendTarget* target, const Eigen::Isometry3d& guess) const;
+  // The optimize stage alone: `cloud` (from run) registered to `target` from `guess`.
+  RegistrationResult align(const BackendTarget& target, const BackendCloud& cloud, const Eigen::Isometry3d& guess) const;
   std::unique_ptr<BackendTarget> target(const std::vector<TargetPart>& parts) const;
   std::unique_ptr<BackendTarget> target(const BackendCloud& cloud) const;
 

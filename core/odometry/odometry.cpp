@@ -19,7 +19,8 @@ Odometry::Odometry(Backend& backend, const OdometryParams& params) : params_(par
 
 FrameResult Odometry::add_frame(const PointCloud& scan, double stamp) {
   FrameResult frame = pipeline_->add_frame(scan, stamp);
-  frame.health = assess_frame(frame, point_wise_, params_.health);
+  // PointOdometry judges its frames itself, as its recovery acts on the verdict.
+  if (!point_wise_) frame.health = assess_frame(frame, false, params_.health);
   return frame;
 }
 

@@ -1,5 +1,6 @@
 #include "core/odometry/params.hpp"
 
+#include <cmath>
 #include <fstream>
 
 #include "core/registration/methods.hpp"
@@ -95,6 +96,9 @@ json to_json(const OdometryParams& p) {
                      {"window", p.keyframes.window}}},
       {"health", {{"min_inlier_ratio", p.health.min_inlier_ratio},
                   {"min_translation_conditioning", p.health.min_translation_conditioning}}},
+      {"recovery", {{"enabled", p.recovery.enabled}, {"coarse_leaf", p.recovery.coarse_leaf},
+                    {"yaw_offsets_deg", p.recovery.yaw_offsets_deg},
+                    {"coarse_iterations", p.recovery.coarse_iterations}}},
       {"loam", {{"fixed", p.loam.fixed}, {"lidar", p.loam.lidar}, {"startup_frames", p.loam.startup_frames},
                 {"deskew", p.loam.deskew},
                 {"floam_map_resolution", p.loam.floam_map_resolution}}},
@@ -104,7 +108,7 @@ json to_json(const OdometryParams& p) {
 void update_from_json(OdometryParams& p, const json& j, const std::string& source) {
   reject_unknown(j, {"method", "downsample", "covariance", "voxel_resolution", "neighbor_voxels",
                      "max_correspondence_distance", "huber_delta", "solver", "ndt", "deskew", "scan_to_model",
-                     "keyframes", "health", "loam"},
+                     "keyframes", "health", "recovery", "loam"},
                  source, "");
   read(j, "method", p.method, source, "");
   if (j.contains("downsample")) {
@@ -167,6 +171,14 @@ void update_from_json(OdometryParams& p, const json& j, const std::string& sourc
     read(h, "min_inlier_ratio", p.health.min_inlier_ratio, source, "health.");
     read(h, "min_translation_conditioning", p.health.min_translation_conditioning, source, "health.");
   }
+  if (j.contains("recovery")) {
+    const json& r = j["recovery"];
+    reject_unknown(r, {"enabled", "coarse_leaf", "yaw_offsets_deg", "coarse_iterations"}, source, "recovery.");
+    read(r, "enabled", p.recovery.enabled, source, "recovery.");
+    read(r, "coarse_leaf", p.recovery.coarse_leaf, source, "recovery.");
+    read(r, "yaw_offsets_deg", p.recovery.yaw_offsets_deg, source, "recovery.");
+    read(r, "coarse_iterations", p.recovery.coarse_iterations, source, "recovery.");
+  }
   if (j.contains("loam")) {
     const json& l = j["loam"];
     reject_unknown(l, {"fixed", "lidar", "startup_frames", "deskew", "floam_map_resolution"}, source, "loam.");
@@ -212,6 +224,12 @@ void validate(const OdometryParams& p) {
     fail("health.min_inlier_ratio must be in [0, 1]");
   if (!(p.health.min_translation_conditioning >= 0.0 && p.health.min_translation_conditioning <= 1.0))
     fail("health.min_translation_conditioning must be in [0, 1]");
+  if (!(p.recovery.coarse_leaf > 0.0f && p.recovery.coarse_leaf <= 100.0f))
+    fail("recovery.coarse_leaf must be in (0, 100] m");
+  for (double yaw : p.recovery.yaw_offsets_deg) {
+    if (!(std::abs(yaw) <= 180.0)) fail("recovery.yaw_offsets_deg must lie in [-180, 180]");
+  }
+  if (p.recovery.coarse_iterations < 1) fail("recovery.coarse_iterations must be >= 1");
   if (p.ndt.search != "default") parse_ndt_search(p.ndt.search);
   if (p.loam.lidar != "hdl32e" && p.loam.lidar != "vlp16" && p.loam.lidar != "hdl64e")
     fail("loam.lidar must be hdl32e, vlp16 or hdl64e, got '" + p.loam.lidar + "'");

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "core/backend/backend.hpp"
 #include "core/registration/solver.hpp"
@@ -18,11 +19,24 @@ struct KeyframeParams {
 
 // Thresholds of the per-frame verdict (core/odometry/frame_health.hpp), measured on canyon's simulator with
 // gicp: frames within 0.2 m / 2 deg of the truth matched >= 77% of their points (5th percentile) on a 2 Hz
-// handheld drive and >= 99% on the canyon preset, failed ones a median 42%. H's translation eigenvalue ratio
+// handheld drive and >= 99% on the canyon preset, failed ones a median 42%; vgicp's right registrations on the
+// handheld drive (one 1 m voxel per point) matched >= 59%, hence 0.5. H's translation eigenvalue ratio
 // is 0.0034-0.0039 on every corridor frame and >= 0.108 on every canyon, open and viaduct frame.
 struct HealthParams {
-  double min_inlier_ratio = 0.6;
+  double min_inlier_ratio = 0.5;
   double min_translation_conditioning = 0.02;
+};
+
+// Re-registration of a point-wise frame that failed its health check (core/odometry/recovery.hpp). Each
+// hypothesis is aligned on Gaussian voxel maps of 2 * coarse_leaf, then coarse_leaf, before the method runs
+// from it. On canyon's 2 Hz handheld drives (20-40 deg between frames, 3-5 m of travel) zero motion, the
+// prediction and the predicted travel without its turn at -30, 0 and +30 deg of yaw brought every frame back
+// where the prediction alone lost most of them.
+struct RecoveryParams {
+  bool enabled = true;
+  float coarse_leaf = 2.0f;                         // m
+  std::vector<double> yaw_offsets_deg{-30.0, 30.0};  // about the sensor's z, beside 0
+  int coarse_iterations = 30;
 };
 
 // NDT and NDT-OMP (core/registration/ndt_solver.hpp); the voxel size is voxel_resolution (PCL's and
@@ -59,6 +73,7 @@ struct OdometryParams {
   bool scan_to_model = false;  // register to a local map of keyframes instead of the previous scan
   KeyframeParams keyframes;
   HealthParams health;
+  RecoveryParams recovery;
   LoamParams loam;
 };
 

@@ -5,6 +5,7 @@
 
 #include "core/math/se3.hpp"
 #include "core/odometry/deskew.hpp"
+#include "core/odometry/frame_health.hpp"
 
 namespace canyon {
 namespace {
@@ -22,7 +23,7 @@ int periods_since_last_frame(double period, double last_period) {
 }  // namespace
 
 PointOdometry::PointOdometry(Backend& backend, const OdometryParams& params)
-    : params_(params), step_(backend, params) {}
+    : params_(params), step_(backend, params), recovery_(backend, params) {}
 
 bool PointOdometry::is_new_keyframe(const Eigen::Isometry3d& T_world_frame) const {
   if (keyframes_.empty()) return true;
@@ -38,6 +39,28 @@ void PointOdometry::rebuild_local_map() {
     parts.push_back({kf.cloud.get(), to_rigidf(T_world_target_.inverse() * kf.T_world_keyframe)});
   }
   target_ = step_.target(parts);
+  recovery_.set_target(std::move(parts));
+}
+
+void PointOdometry::recover(FrameResult& r, const BackendCloud& cloud, const Eigen::Isometry3d& motion) {
+  Stopwatch time;
+  const std::vector<Hypothesis> hypotheses =
+      recovery_hypotheses(T_world_target_.inverse() * trajectory_.poses.back(), motion, params_.recovery);
+  FrameResult candidate = r;
+  auto healthy = [&](const RegistrationResult& registration) {
+    candidate.registration = registration;
+    return assess_frame(candidate, true, params_.health).verdict != FrameVerdict::kFailed;
+  };
+  RecoveryOutcome outcome = recovery_.run(step_, *target_, cloud, hypotheses, healthy);
+  const bool recovered = !outcome.hypothesis.empty() && healthy(outcome.registration);
+  r.recovery = {outcome.tried, time.lap(), outcome.hypothesis};
+  r.times.optimize += r.recovery.ms;
+  if (!recovered) {
+    r.health.reason += "; " + std::to_string(outcome.tried) + " hypotheses failed too";
+    return;
+  }
+  r.registration = std::move(outcome.registration);
+  r.health = {FrameVerdict::kRecovered, "from " + outcome.hypothesis + " (" + r.health.reason + ")"};
 }
 
 FrameResult PointOdometry::add_frame(const PointCloud& scan, double stamp) {
@@ -70,21 +93,41 @@ FrameResult PointOdometry::add_frame(const PointCloud& scan, double stamp) {
   Eigen::Isometry3d T_world_frame = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d velocity = velocity_;
   double motion_period = last_period_;
+  bool failed = false;
   if (!first) {
     r.registration = frame.registration;
-    T_world_frame = T_world_target_ * r.registration.T_target_source;
-    if (!T_world_frame.matrix().allFinite()) {
-      // One diverged registration must not end a run: the frame keeps the constant-velocity guess.
-      T_world_frame = prediction;
+    if (!r.registration.T_target_source.matrix().allFinite()) {
       r.registration.T_target_source = T_world_target_.inverse() * prediction;
       r.registration.converged = false;
-      r.registration.stop = "non-finite pose, kept the prediction";
+      r.registration.stop = "non-finite pose";
     }
-    velocity = trajectory_.poses.back().inverse() * T_world_frame;
-    if (steps > 1) velocity = se3_exp(se3_log(velocity) / double(steps));
-    if (period > 0.0) motion_period = period / steps;
+    r.health = assess_frame(r, true, params_.health);
+    if (r.health.verdict == FrameVerdict::kFailed && params_.recovery.enabled) {
+      Eigen::Isometry3d motion = Eigen::Isometry3d::Identity();
+      for (int k = 0; k < steps; ++k) motion = motion * velocity_;
+      recover(r, *frame.cloud, motion);
+    }
+    failed = r.health.verdict == FrameVerdict::kFailed;
+    if (failed) {
+      // Neither the pose nor the motion of a lost frame is trusted: it keeps the prediction, the motion model
+      // keeps the last good velocity, and the frame enters no target or map.
+      T_world_frame = prediction;
+      r.health.reason += "; kept the prediction";
+    } else {
+      T_world_frame = T_world_target_ * r.registration.T_target_source;
+      velocity = trajectory_.poses.back().inverse() * T_world_frame;
+      if (steps > 1) velocity = se3_exp(se3_log(velocity) / double(steps));
+      if (period > 0.0) motion_period = period / steps;
+    }
+  } else {
+    r.health = {FrameVerdict::kOk, "first frame"};
   }
   r.T_world_frame = T_world_frame;
+  if (failed) {
+    r.times.total = total.lap();
+    trajectory_.push_back(stamp, T_world_frame);
+    return r;
+  }
 
   // map and mapping
   Stopwatch stage;
@@ -109,6 +152,8 @@ FrameResult PointOdometry::add_frame(const PointCloud& scan, double stamp) {
   } else {
     target_ = step_.target(*cloud);
     T_world_target_ = T_world_frame;
+    previous_ = std::move(cloud);
+    recovery_.set_target({{previous_.get(), to_rigidf(Eigen::Isometry3d::Identity())}});
     r.times.map = stage.lap();
     r.keyframe = true;
   }

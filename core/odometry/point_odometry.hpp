@@ -1,13 +1,14 @@
 #pragma once
 // The point-wise methods' odometry (icp, gicp, vgicp, ndt, ndt-omp). One scan goes: deskew (optional) ->
 // the frame step (downsample, covariances, registration against the previous frame or the local map from
-// a constant-velocity guess) -> T_world_frame.
+// a constant-velocity guess) -> a health check, and recovery when it fails -> T_world_frame.
 #include <deque>
 #include <memory>
 
 #include "core/backend/backend.hpp"
 #include "core/odometry/frame_step.hpp"
 #include "core/odometry/odometry_pipeline.hpp"
+#include "core/odometry/recovery.hpp"
 
 namespace canyon {
 
@@ -25,15 +26,20 @@ class PointOdometry final : public OdometryPipeline {
 
   bool is_new_keyframe(const Eigen::Isometry3d& T_world_frame) const;
   void rebuild_local_map();
+  // A failed frame registered again from several hypotheses (core/odometry/recovery.hpp); r's registration
+  // and health become the winner's when it passes the health check.
+  void recover(FrameResult& r, const BackendCloud& cloud, const Eigen::Isometry3d& motion);
 
   OdometryParams params_;
   FrameStep step_;
+  Recovery recovery_;
   Trajectory trajectory_;
   Eigen::Isometry3d velocity_ = Eigen::Isometry3d::Identity();  // T_prev_cur of the last frame, per period
   double last_period_ = 0.1;                                    // seconds
 
   // Scan-to-scan: the previous frame's target. Scan-to-model: the local map, in the newest keyframe's frame.
   std::unique_ptr<BackendTarget> target_;
+  std::unique_ptr<BackendCloud> previous_;  // scan-to-scan: the cloud target_ was built from
   Eigen::Isometry3d T_world_target_ = Eigen::Isometry3d::Identity();
   std::deque<Keyframe> keyframes_;
 };

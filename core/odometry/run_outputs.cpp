@@ -3,6 +3,7 @@
 #include <cerrno>
 #include <cstring>
 #include <map>
+#include <numeric>
 
 #include "core/eval/statistics.hpp"
 #include "core/io/trajectory_io.hpp"
@@ -27,7 +28,8 @@ std::string frames_csv_header() {
   std::string h = "frame,stamp,raw_points,points";
   for (const char* s : kStageNames) h += std::string(",") + s + "_ms";
   return h + ",iterations,inliers,error,converged,min_eig_rotation,min_eig_translation,keyframe,stop" +
-         ",sharp,less_sharp,flat,less_flat,odometry_stop,verdict,verdict_reason\n";
+         ",sharp,less_sharp,flat,less_flat,odometry_stop,verdict,verdict_reason" +
+         ",recovery_hypotheses,recovery_ms,recovery_from\n";
 }
 
 // CSV's quoting (RFC 4180) for a cell that holds a comma or a quote, such as some stop reasons.
@@ -55,6 +57,8 @@ std::string frames_csv_row(const FrameResult& r) {
   row += buf + (r.odometry_stop.empty() ? "-" : csv_cell(r.odometry_stop));
   row += std::string(",") + verdict_name(r.health.verdict) + "," +
          (r.health.reason.empty() ? "-" : csv_cell(r.health.reason));
+  std::snprintf(buf, sizeof buf, ",%d,%.4f,", r.recovery.hypotheses, r.recovery.ms);
+  row += buf + (r.recovery.hypothesis.empty() ? "-" : csv_cell(r.recovery.hypothesis));
   return row + "\n";
 }
 
@@ -99,6 +103,13 @@ nlohmann::json make_summary(const RunDescription& d, const SequenceRun& run, con
   std::map<std::string, std::size_t> verdicts{{"ok", 0}, {"degenerate", 0}, {"recovered", 0}, {"failed", 0}};
   for (const FrameResult& f : run.frames) ++verdicts[verdict_name(f.health.verdict)];
   j["verdicts"] = verdicts;
+  std::vector<double> recovery_ms;
+  for (const FrameResult& f : run.frames) {
+    if (f.recovery.hypotheses > 0) recovery_ms.push_back(f.recovery.ms);
+  }
+  j["recovery"] = {{"frames", recovery_ms.size()}, {"recovered", verdicts["recovered"]},
+                   {"total_ms", std::accumulate(recovery_ms.begin(), recovery_ms.end(), 0.0)},
+                   {"median_ms", recovery_ms.empty() ? 0.0 : eval::median(recovery_ms)}};
   const nlohmann::json a = to_json(accuracy);
   if (!a.is_null()) j["accuracy"] = a;
   return j;

@@ -45,7 +45,7 @@ TEST(FrameHealth, TooFewMatchedPointsFailAPointWiseMethodOnly) {
   f.registration.inliers = 420;
   const FrameHealth h = assess_frame(f, true, HealthParams{});
   EXPECT_EQ(h.verdict, FrameVerdict::kFailed);
-  EXPECT_EQ(h.reason, "42% of the points matched, fewer than 60%");
+  EXPECT_EQ(h.reason, "42% of the points matched, fewer than 50%");
   // A feature-wise method's inliers are feature correspondences, not scan points.
   EXPECT_EQ(assess_frame(f, false, HealthParams{}).verdict, FrameVerdict::kOk);
   HealthParams lenient;

@@ -70,7 +70,10 @@ TEST(OdometryFailures, ANonFinitePoseKeepsThePredictionAndTheRunGoesOn) {
   backend.diverge = true;
   const FrameResult diverged = odometry.add_frame(scan_at(2.0), 0.2);
   EXPECT_FALSE(diverged.registration.converged);
-  EXPECT_EQ(diverged.registration.stop, "non-finite pose, kept the prediction");
+  EXPECT_EQ(diverged.registration.stop, "non-finite pose");
+  EXPECT_EQ(diverged.health.verdict, FrameVerdict::kFailed);
+  EXPECT_NE(diverged.health.reason.find("kept the prediction"), std::string::npos) << diverged.health.reason;
+  EXPECT_GT(diverged.recovery.hypotheses, 0);  // recovery ran, and diverged as well
   EXPECT_TRUE(diverged.T_world_frame.isApprox(good.T_world_frame * velocity, 1e-12));
   EXPECT_TRUE(diverged.registration.T_target_source.matrix().allFinite());
 

@@ -41,6 +41,16 @@ void print_table(const nlohmann::json& summary, const std::string& out) {
     std::printf("%-10s %8.2f %8.2f %8.2f %8.2f\n", s, t["mean"].get<double>(), t["median"].get<double>(),
                 t["p99"].get<double>(), t["max"].get<double>());
   }
+  const auto& v = summary["verdicts"];
+  std::printf("\nframes: %zu ok, %zu degenerate, %zu recovered, %zu failed (kept the prediction)",
+              v["ok"].get<std::size_t>(), v["degenerate"].get<std::size_t>(), v["recovered"].get<std::size_t>(),
+              v["failed"].get<std::size_t>());
+  const auto& rec = summary["recovery"];
+  if (rec["frames"].get<std::size_t>() > 0) {
+    std::printf("; recovery ran on %zu frames, median %.1f ms", rec["frames"].get<std::size_t>(),
+                rec["median_ms"].get<double>());
+  }
+  std::printf("\n");
   if (summary.contains("accuracy") && summary["accuracy"].contains("skipped")) {
     std::printf("\nagainst ground truth: skipped (%s)\n", summary["accuracy"]["skipped"].get<std::string>().c_str());
   } else if (summary.contains("accuracy")) {

@@ -1,0 +1,128 @@
+#include "core/odometry/recovery.hpp"
+
+#include <algorithm>
+#include <cstdio>
+
+#include "core/registration/solver.hpp"
+
+namespace canyon {
+namespace {
+
+std::string yaw_name(double deg) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "travel, yaw %+g deg", deg);
+  return buf;
+}
+
+// Ranks candidates: a converged registration before one that did not, then more matched points, then the
+// smaller error.
+bool better(const RegistrationResult& a, const RegistrationResult& b) {
+  if (a.converged != b.converged) return a.converged;
+  if (a.inliers != b.inliers) return a.inliers > b.inliers;
+  return a.error < b.error;
+}
+
+}  // namespace
+
+std::vector<Hypothesis> recovery_hypotheses(const Eigen::Isometry3d& T_target_last, const Eigen::Isometry3d& motion,
+                                            const RecoveryParams& params) {
+  std::vector<Hypothesis> out{{T_target_last, "zero motion"}, {T_target_last * motion, "prediction"}};
+  std::vector<double> yaws{0.0};
+  yaws.insert(yaws.end(), params.yaw_offsets_deg.begin(), params.yaw_offsets_deg.end());
+  for (double deg : yaws) {
+    Eigen::Isometry3d travel = Eigen::Isometry3d::Identity();
+    travel.translation() = motion.translation();
+    travel.linear() = Eigen::AngleAxisd(deg * M_PI / 180.0, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    out.push_back({T_target_last * travel, yaw_name(deg)});
+  }
+  return out;
+}
+
+Recovery::Recovery(Backend& backend, const OdometryParams& params) : backend_(backend), params_(params) {
+  coarse_.solver = SolverKind::kGaussNewton;
+  coarse_.gauss_newton = params.solver;
+  coarse_.gauss_newton.max_iterations = params.recovery.coarse_iterations;
+  coarse_.correspondence.factor = FactorKind::kGicp;
+  coarse_.correspondence.neighbor_voxels = 1;
+}
+
+void Recovery::set_target(std::vector<TargetPart> parts) {
+  parts_ = std::move(parts);
+  levels_.clear();
+}
+
+std::unique_ptr<BackendCloud> Recovery::coarse_cloud(const BackendCloud& cloud, float leaf) {
+  auto coarse = backend_.downsample(cloud, DownsampleParams{leaf, 0.0f, 1e9f});
+  if (int(coarse->size()) < params_.covariance.k) return nullptr;
+  backend_.estimate_covariances(*coarse, params_.covariance);
+  return coarse;
+}
+
+// Each part downsampled to the level's leaf with its own covariances (the methods without covariances have
+// none on their clouds), then one Gaussian voxel map of twice the leaf.
+Recovery::Level Recovery::build_level(float source_leaf) {
+  Level level;
+  level.source_leaf = source_leaf;
+  std::vector<TargetPart> coarse_parts;
+  for (const TargetPart& part : parts_) {
+    auto coarse = coarse_cloud(*part.cloud, source_leaf);
+    if (!coarse) continue;
+    coarse_parts.push_back({coarse.get(), part.T_target_part});
+    level.clouds.push_back(std::move(coarse));
+  }
+  if (!coarse_parts.empty()) {
+    level.target = backend_.build_target(coarse_parts, TargetParams{TargetKind::kVoxelMap, 2.0f * source_leaf, {}});
+  }
+  return level;
+}
+
+RecoveryOutcome Recovery::run(const FrameStep& step, const BackendTarget& fine_target, const BackendCloud& cloud,
+                              const std::vector<Hypothesis>& hypotheses,
+                              const std::function<bool(const RegistrationResult&)>& accept) {
+  const float leaf = params_.recovery.coarse_leaf;
+  if (levels_.empty()) {
+    for (float source_leaf : {leaf, 0.5f * leaf}) levels_.push_back(build_level(source_leaf));
+  }
+  // The frame at each level's leaf, once for all hypotheses; null where too few points are left for a
+  // covariance, and the hypothesis then goes on to the next level as it is.
+  std::vector<std::unique_ptr<BackendCloud>> sources;
+  for (const Level& level : levels_) sources.push_back(level.target ? coarse_cloud(cloud, level.source_leaf) : nullptr);
+
+  // Every hypothesis coarse to fine, ranked by the share of the frame's coarsest-but-one points matched...
+  struct Candidate {
+    Eigen::Isometry3d T;
+    double score;
+    const Hypothesis* from;
+  };
+  std::vector<Candidate> candidates;
+  for (const Hypothesis& h : hypotheses) {
+    Candidate c{h.T_target_frame, 0.0, &h};
+    for (std::size_t l = 0; l < levels_.size(); ++l) {
+      if (!sources[l]) continue;  // the level's target is there whenever its source is
+      const RegistrationResult r = align(backend_, *levels_[l].target, *sources[l], c.T, coarse_);
+      if (!r.T_target_source.matrix().allFinite()) continue;
+      c.T = r.T_target_source;
+      c.score = double(r.inliers) / double(sources[l]->size());
+    }
+    candidates.push_back(c);
+  }
+  std::stable_sort(candidates.begin(), candidates.end(),
+                   [](const Candidate& a, const Candidate& b) { return a.score > b.score; });
+  // ...then the method itself from the best, and from the next only while the result is not accepted: a wrong
+  // hypothesis costs the method its whole iteration cap, a right one a few iterations.
+  RecoveryOutcome best;
+  for (const Candidate& c : candidates) {
+    RegistrationResult fine = step.align(fine_target, cloud, c.T);
+    ++best.tried;
+    if (!fine.T_target_source.matrix().allFinite()) continue;
+    const bool accepted = accept(fine);
+    if (best.hypothesis.empty() || accepted || better(fine, best.registration)) {
+      best.registration = std::move(fine);
+      best.hypothesis = c.from->name;
+    }
+    if (accepted) break;
+  }
+  return best;
+}
+
+}  // namespace canyon

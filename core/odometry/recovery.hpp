@@ -1,0 +1,68 @@
+#pragma once
+// A second chance for a point-wise frame whose registration failed its health check (issue 12). Large
+// rotations between frames (a hand-held sensor, 2 Hz keyframes) put the prediction outside the method's
+// basin. The frame is registered again from several initial hypotheses; each is first aligned coarse to
+// fine on Gaussian voxel maps of a few metres (VGICP's basin grows with the voxel), then by the method
+// itself, from the hypothesis whose coarse alignment matched the largest share of the frame first.
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/backend/backend.hpp"
+#include "core/odometry/frame_step.hpp"
+#include "core/odometry/params.hpp"
+
+namespace canyon {
+
+// An initial guess of T_target_frame and where it comes from ("zero motion", "prediction", "yaw +30").
+struct Hypothesis {
+  Eigen::Isometry3d T_target_frame;
+  std::string name;
+};
+
+// Zero motion, the prediction, and the prediction's travel without its turn at yaw 0 and at each of
+// params.yaw_offsets_deg. T_target_last: the last frame's pose in the target's frame; motion: the
+// predicted motion from the last frame to this one.
+std::vector<Hypothesis> recovery_hypotheses(const Eigen::Isometry3d& T_target_last, const Eigen::Isometry3d& motion,
+                                            const RecoveryParams& params);
+
+struct RecoveryOutcome {
+  RegistrationResult registration;  // the winner's, by the method itself
+  std::string hypothesis;           // the winner's name
+  int tried = 0;                    // hypotheses the method ran from
+};
+
+class Recovery {
+ public:
+  Recovery(Backend& backend, const OdometryParams& params);
+
+  // The target changed: its coarse voxel maps are rebuilt from `parts` when a frame next needs them, so that
+  // frames that pass their health check pay nothing.
+  void set_target(std::vector<TargetPart> parts);
+
+  // A registration of `cloud` (the frame step's, with covariances when the method uses them) to `fine_target`:
+  // the first that `accept` takes, trying the hypotheses in the order of their coarse alignment's share of
+  // matched points, or the best of all when it takes none.
+  RecoveryOutcome run(const FrameStep& step, const BackendTarget& fine_target, const BackendCloud& cloud,
+                      const std::vector<Hypothesis>& hypotheses,
+                      const std::function<bool(const RegistrationResult&)>& accept);
+
+ private:
+  struct Level {
+    float source_leaf = 0.0f;
+    std::vector<std::unique_ptr<BackendCloud>> clouds;  // the target's parts at this leaf
+    std::unique_ptr<BackendTarget> target;              // null when no part kept enough points
+  };
+
+  std::unique_ptr<BackendCloud> coarse_cloud(const BackendCloud& cloud, float leaf);
+  Level build_level(float source_leaf);
+
+  Backend& backend_;
+  OdometryParams params_;
+  RegistrationParams coarse_;
+  std::vector<TargetPart> parts_;
+  std::vector<Level> levels_;  // coarsest first; empty until needed
+};
+
+}  // namespace canyon
