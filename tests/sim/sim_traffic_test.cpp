@@ -59,6 +59,19 @@ TEST(Traffic, EgoStopsAtRedLightsAndDrivesOn) {
   EXPECT_GT(top_speed, 6.0);
 }
 
+// A corridor's grid has one junction at each end; the ego's straight route runs to the far one's stop line
+// (it used to end at once, before any street, and the ego stood still).
+TEST(Traffic, TheCorridorEgoDrivesAlongTheCorridor) {
+  SimulationOptions options;
+  options.preset = Preset::kCorridor;
+  options.frames = 100;
+  options.seed = 2;
+  const Simulation sim(options);
+  const double travel = (sim.ego().pose(sim.stamp(99)).translation() - sim.ego().pose(sim.stamp(0)).translation()).norm();
+  EXPECT_GT(travel, 80.0);
+  EXPECT_GT(sim.traffic().agent(0).route.path.length(), 1000.0);
+}
+
 TEST(Traffic, VehiclesInOneLaneKeepApart) {
   SimulationOptions options;
   options.preset = Preset::kCanyon;

@@ -78,7 +78,12 @@ Route plan_grid_route(const StreetGrid& grid, const RouteStart& start, double mi
     const bool straight = next_junction(grid, target, direction, after);
     const bool right = next_junction(grid, target, (direction + 3) % 4, after);
     const bool left = next_junction(grid, target, (direction + 1) % 4, after);
-    if (!may_turn && !straight) break;
+    if (!may_turn && !straight) {
+      // The grid ends at this junction (a corridor has no other): the route runs up to its stop line.
+      const double to_centre = (grid.junction(target.i, target.j) - route.path.end().position).dot(kDirections[direction]);
+      route.path.add_line(std::max(0.0, to_centre - grid.half_width - kStopLineSetback));
+      break;
+    }
     const Maneuver maneuver = may_turn ? choose_maneuver(straight, right, left, rng) : Maneuver::kStraight;
 
     int exit_lane = lane;
