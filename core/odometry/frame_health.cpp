@@ -31,7 +31,8 @@ const char* verdict_name(FrameVerdict verdict) {
   return "?";
 }
 
-FrameHealth assess_frame(const FrameResult& frame, bool point_wise, const HealthParams& params) {
+FrameHealth assess_frame(const FrameResult& frame, bool point_wise, const HealthParams& params,
+                         double typical_inlier_ratio) {
   const RegistrationResult& r = frame.registration;
   if (r.stop.empty() && r.iterations == 0) return {FrameVerdict::kOk, "first frame"};
   if (!r.converged) return {FrameVerdict::kFailed, "not converged (" + r.stop + ")"};
@@ -40,6 +41,11 @@ FrameHealth assess_frame(const FrameResult& frame, bool point_wise, const Health
     if (share < params.min_inlier_ratio) {
       return {FrameVerdict::kFailed,
               percent(share) + " of the points matched, fewer than " + percent(params.min_inlier_ratio)};
+    }
+    if (typical_inlier_ratio > 0.0 && share < params.min_relative_inlier_ratio * typical_inlier_ratio) {
+      return {FrameVerdict::kFailed, percent(share) + " of the points matched, under " +
+                                         percent(params.min_relative_inlier_ratio) + " of the recent frames' " +
+                                         percent(typical_inlier_ratio)};
     }
   }
   const double conditioning = translation_conditioning(r.H);

@@ -15,8 +15,11 @@ const char* verdict_name(FrameVerdict verdict);
 
 // The first frame (nothing to register to) is ok. A frame fails when its pose is the prediction kept after a
 // non-finite solve, when the solver did not converge, or (point-wise methods, whose inliers are scan points)
-// when fewer than health.min_inlier_ratio of the downsampled points matched. A frame that passes is degenerate
-// when H's translation block has an eigenvalue ratio below health.min_translation_conditioning.
-FrameHealth assess_frame(const FrameResult& frame, bool point_wise, const HealthParams& params);
+// when fewer than health.min_inlier_ratio of the downsampled points matched, or fewer than
+// health.min_relative_inlier_ratio times typical_inlier_ratio (the recent frames' share; 0: not known). A frame
+// that passes is degenerate when H's translation block has an eigenvalue ratio below
+// health.min_translation_conditioning.
+FrameHealth assess_frame(const FrameResult& frame, bool point_wise, const HealthParams& params,
+                         double typical_inlier_ratio = 0.0);
 
 }  // namespace canyon

@@ -95,6 +95,7 @@ json to_json(const OdometryParams& p) {
       {"keyframes", {{"translation", p.keyframes.translation}, {"rotation_deg", p.keyframes.rotation_deg},
                      {"window", p.keyframes.window}}},
       {"health", {{"min_inlier_ratio", p.health.min_inlier_ratio},
+                  {"min_relative_inlier_ratio", p.health.min_relative_inlier_ratio},
                   {"min_translation_conditioning", p.health.min_translation_conditioning}}},
       {"recovery", {{"enabled", p.recovery.enabled}, {"coarse_leaf", p.recovery.coarse_leaf},
                     {"yaw_offsets_deg", p.recovery.yaw_offsets_deg},
@@ -167,8 +168,10 @@ void update_from_json(OdometryParams& p, const json& j, const std::string& sourc
   }
   if (j.contains("health")) {
     const json& h = j["health"];
-    reject_unknown(h, {"min_inlier_ratio", "min_translation_conditioning"}, source, "health.");
+    reject_unknown(h, {"min_inlier_ratio", "min_relative_inlier_ratio", "min_translation_conditioning"}, source,
+                   "health.");
     read(h, "min_inlier_ratio", p.health.min_inlier_ratio, source, "health.");
+    read(h, "min_relative_inlier_ratio", p.health.min_relative_inlier_ratio, source, "health.");
     read(h, "min_translation_conditioning", p.health.min_translation_conditioning, source, "health.");
   }
   if (j.contains("recovery")) {
@@ -222,6 +225,8 @@ void validate(const OdometryParams& p) {
   if (p.keyframes.window < 1) fail("keyframes.window must be >= 1");
   if (!(p.health.min_inlier_ratio >= 0.0 && p.health.min_inlier_ratio <= 1.0))
     fail("health.min_inlier_ratio must be in [0, 1]");
+  if (!(p.health.min_relative_inlier_ratio >= 0.0 && p.health.min_relative_inlier_ratio <= 1.0))
+    fail("health.min_relative_inlier_ratio must be in [0, 1]");
   if (!(p.health.min_translation_conditioning >= 0.0 && p.health.min_translation_conditioning <= 1.0))
     fail("health.min_translation_conditioning must be in [0, 1]");
   if (!(p.recovery.coarse_leaf > 0.0f && p.recovery.coarse_leaf <= 100.0f))

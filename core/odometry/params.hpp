@@ -22,8 +22,11 @@ struct KeyframeParams {
 // handheld drive and >= 99% on the canyon preset, failed ones a median 42%; vgicp's right registrations on the
 // handheld drive (one 1 m voxel per point) matched >= 59%, hence 0.5. H's translation eigenvalue ratio
 // is 0.0034-0.0039 on every corridor frame and >= 0.108 on every canyon, open and viaduct frame.
+// The share is also held against the median of the last 10 good frames': right registrations on the handheld
+// drives matched >= 0.85 of it, a wrong one that matched 55% of a local map (its absolute test passed) 0.57.
 struct HealthParams {
   double min_inlier_ratio = 0.5;
+  double min_relative_inlier_ratio = 0.8;
   double min_translation_conditioning = 0.02;
 };
 

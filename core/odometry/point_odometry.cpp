@@ -10,6 +10,9 @@
 namespace canyon {
 namespace {
 
+// The frames whose median share of matched points is a frame's yardstick (health.min_relative_inlier_ratio).
+constexpr std::size_t kRecentFrames = 10;
+
 // Beyond this many periods without a frame, extrapolating the last motion says nothing more.
 constexpr int kMaxExtrapolatedPeriods = 10;
 
@@ -47,20 +50,41 @@ void PointOdometry::recover(FrameResult& r, const BackendCloud& cloud, const Eig
   const std::vector<Hypothesis> hypotheses =
       recovery_hypotheses(T_world_target_.inverse() * trajectory_.poses.back(), motion, params_.recovery);
   FrameResult candidate = r;
-  auto healthy = [&](const RegistrationResult& registration) {
+  auto judge = [&](const RegistrationResult& registration, double typical) {
     candidate.registration = registration;
-    return assess_frame(candidate, true, params_.health).verdict != FrameVerdict::kFailed;
+    return assess_frame(candidate, true, params_.health, typical);
   };
-  RecoveryOutcome outcome = recovery_.run(step_, *target_, cloud, hypotheses, healthy);
-  const bool recovered = !outcome.hypothesis.empty() && healthy(outcome.registration);
+  const double typical = typical_inlier_ratio();
+  RecoveryOutcome outcome = recovery_.run(step_, *target_, cloud, hypotheses, [&](const RegistrationResult& g) {
+    return judge(g, typical).verdict != FrameVerdict::kFailed;
+  });
   r.recovery = {outcome.tried, time.lap(), outcome.hypothesis};
   r.times.optimize += r.recovery.ms;
-  if (!recovered) {
+  const bool found = !outcome.hypothesis.empty();
+  if (found && judge(outcome.registration, typical).verdict != FrameVerdict::kFailed) {
+    r.registration = std::move(outcome.registration);
+    r.health = {FrameVerdict::kRecovered, "from " + outcome.hypothesis + " (" + r.health.reason + ")"};
+    return;
+  }
+  // No hypothesis matched as many points as the recent frames did. When the frame's own registration, or the
+  // best hypothesis, still passes the absolute tests, the scene changed (every hypothesis ends at the same
+  // share): that registration stands.
+  RegistrationResult best = r.registration;
+  if (found && better_registration(outcome.registration, best)) best = std::move(outcome.registration);
+  const FrameHealth absolute = judge(best, 0.0);
+  if (absolute.verdict == FrameVerdict::kFailed) {
     r.health.reason += "; " + std::to_string(outcome.tried) + " hypotheses failed too";
     return;
   }
-  r.registration = std::move(outcome.registration);
-  r.health = {FrameVerdict::kRecovered, "from " + outcome.hypothesis + " (" + r.health.reason + ")"};
+  r.registration = std::move(best);
+  r.health = {absolute.verdict, r.health.reason + "; no hypothesis matched more"};
+}
+
+double PointOdometry::typical_inlier_ratio() const {
+  if (recent_inlier_ratios_.size() < 3) return 0.0;
+  std::vector<double> v(recent_inlier_ratios_.begin(), recent_inlier_ratios_.end());
+  std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(v.size() / 2), v.end());
+  return v[v.size() / 2];
 }
 
 FrameResult PointOdometry::add_frame(const PointCloud& scan, double stamp) {
@@ -101,7 +125,7 @@ FrameResult PointOdometry::add_frame(const PointCloud& scan, double stamp) {
       r.registration.converged = false;
       r.registration.stop = "non-finite pose";
     }
-    r.health = assess_frame(r, true, params_.health);
+    r.health = assess_frame(r, true, params_.health, typical_inlier_ratio());
     if (r.health.verdict == FrameVerdict::kFailed && params_.recovery.enabled) {
       Eigen::Isometry3d motion = Eigen::Isometry3d::Identity();
       for (int k = 0; k < steps; ++k) motion = motion * velocity_;
@@ -114,6 +138,8 @@ FrameResult PointOdometry::add_frame(const PointCloud& scan, double stamp) {
       T_world_frame = prediction;
       r.health.reason += "; kept the prediction";
     } else {
+      recent_inlier_ratios_.push_back(double(r.registration.inliers) / double(std::max<std::size_t>(r.points, 1)));
+      if (recent_inlier_ratios_.size() > kRecentFrames) recent_inlier_ratios_.pop_front();
       T_world_frame = T_world_target_ * r.registration.T_target_source;
       velocity = trajectory_.poses.back().inverse() * T_world_frame;
       if (steps > 1) velocity = se3_exp(se3_log(velocity) / double(steps));

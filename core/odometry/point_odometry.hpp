@@ -29,6 +29,8 @@ class PointOdometry final : public OdometryPipeline {
   // A failed frame registered again from several hypotheses (core/odometry/recovery.hpp); r's registration
   // and health become the winner's when it passes the health check.
   void recover(FrameResult& r, const BackendCloud& cloud, const Eigen::Isometry3d& motion);
+  // The median share of points matched by the last good frames; 0 before there are three.
+  double typical_inlier_ratio() const;
 
   OdometryParams params_;
   FrameStep step_;
@@ -42,6 +44,7 @@ class PointOdometry final : public OdometryPipeline {
   std::unique_ptr<BackendCloud> previous_;  // scan-to-scan: the cloud target_ was built from
   Eigen::Isometry3d T_world_target_ = Eigen::Isometry3d::Identity();
   std::deque<Keyframe> keyframes_;
+  std::deque<double> recent_inlier_ratios_;
 };
 
 }  // namespace canyon

@@ -14,15 +14,13 @@ std::string yaw_name(double deg) {
   return buf;
 }
 
-// Ranks candidates: a converged registration before one that did not, then more matched points, then the
-// smaller error.
-bool better(const RegistrationResult& a, const RegistrationResult& b) {
+}  // namespace
+
+bool better_registration(const RegistrationResult& a, const RegistrationResult& b) {
   if (a.converged != b.converged) return a.converged;
   if (a.inliers != b.inliers) return a.inliers > b.inliers;
   return a.error < b.error;
 }
-
-}  // namespace
 
 std::vector<Hypothesis> recovery_hypotheses(const Eigen::Isometry3d& T_target_last, const Eigen::Isometry3d& motion,
                                             const RecoveryParams& params) {
@@ -46,8 +44,17 @@ Recovery::Recovery(Backend& backend, const OdometryParams& params) : backend_(ba
   coarse_.correspondence.neighbor_voxels = 1;
 }
 
+// A part that stays (a keyframe still in the local map) keeps its coarse clouds: only new parts are downsampled.
 void Recovery::set_target(std::vector<TargetPart> parts) {
+  std::vector<CoarsePart> kept(parts.size());
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    kept[i].cloud = parts[i].cloud;
+    for (CoarsePart& old : coarse_parts_) {
+      if (old.cloud == parts[i].cloud) kept[i] = std::move(old);
+    }
+  }
   parts_ = std::move(parts);
+  coarse_parts_ = std::move(kept);
   levels_.clear();
 }
 
@@ -60,18 +67,18 @@ std::unique_ptr<BackendCloud> Recovery::coarse_cloud(const BackendCloud& cloud, 
 
 // Each part downsampled to the level's leaf with its own covariances (the methods without covariances have
 // none on their clouds), then one Gaussian voxel map of twice the leaf.
-Recovery::Level Recovery::build_level(float source_leaf) {
+Recovery::Level Recovery::build_level(std::size_t l, float source_leaf) {
   Level level;
   level.source_leaf = source_leaf;
-  std::vector<TargetPart> coarse_parts;
-  for (const TargetPart& part : parts_) {
-    auto coarse = coarse_cloud(*part.cloud, source_leaf);
-    if (!coarse) continue;
-    coarse_parts.push_back({coarse.get(), part.T_target_part});
-    level.clouds.push_back(std::move(coarse));
+  std::vector<TargetPart> coarse;
+  for (std::size_t i = 0; i < parts_.size(); ++i) {
+    CoarsePart& part = coarse_parts_[i];
+    if (!part.made[l]) part.levels[l] = coarse_cloud(*parts_[i].cloud, source_leaf);
+    part.made[l] = true;
+    if (part.levels[l]) coarse.push_back({part.levels[l].get(), parts_[i].T_target_part});
   }
-  if (!coarse_parts.empty()) {
-    level.target = backend_.build_target(coarse_parts, TargetParams{TargetKind::kVoxelMap, 2.0f * source_leaf, {}});
+  if (!coarse.empty()) {
+    level.target = backend_.build_target(coarse, TargetParams{TargetKind::kVoxelMap, 2.0f * source_leaf, {}});
   }
   return level;
 }
@@ -81,7 +88,8 @@ RecoveryOutcome Recovery::run(const FrameStep& step, const BackendTarget& fine_t
                               const std::function<bool(const RegistrationResult&)>& accept) {
   const float leaf = params_.recovery.coarse_leaf;
   if (levels_.empty()) {
-    for (float source_leaf : {leaf, 0.5f * leaf}) levels_.push_back(build_level(source_leaf));
+    levels_.push_back(build_level(0, leaf));
+    levels_.push_back(build_level(1, 0.5f * leaf));
   }
   // The frame at each level's leaf, once for all hypotheses; null where too few points are left for a
   // covariance, and the hypothesis then goes on to the next level as it is.
@@ -116,7 +124,7 @@ RecoveryOutcome Recovery::run(const FrameStep& step, const BackendTarget& fine_t
     ++best.tried;
     if (!fine.T_target_source.matrix().allFinite()) continue;
     const bool accepted = accept(fine);
-    if (best.hypothesis.empty() || accepted || better(fine, best.registration)) {
+    if (best.hypothesis.empty() || accepted || better_registration(fine, best.registration)) {
       best.registration = std::move(fine);
       best.hypothesis = c.from->name;
     }

@@ -4,6 +4,7 @@
 // basin. The frame is registered again from several initial hypotheses; each is first aligned coarse to
 // fine on Gaussian voxel maps of a few metres (VGICP's basin grows with the voxel), then by the method
 // itself, from the hypothesis whose coarse alignment matched the largest share of the frame first.
+#include <array>
 #include <functional>
 #include <memory>
 #include <string>
@@ -27,6 +28,9 @@ struct Hypothesis {
 std::vector<Hypothesis> recovery_hypotheses(const Eigen::Isometry3d& T_target_last, const Eigen::Isometry3d& motion,
                                             const RecoveryParams& params);
 
+// A converged registration before one that did not, then more matched points, then the smaller error.
+bool better_registration(const RegistrationResult& a, const RegistrationResult& b);
+
 struct RecoveryOutcome {
   RegistrationResult registration;  // the winner's, by the method itself
   std::string hypothesis;           // the winner's name
@@ -49,20 +53,27 @@ class Recovery {
                       const std::function<bool(const RegistrationResult&)>& accept);
 
  private:
+  static constexpr std::size_t kLevels = 2;  // voxel maps of 2 * coarse_leaf, then coarse_leaf
   struct Level {
     float source_leaf = 0.0f;
-    std::vector<std::unique_ptr<BackendCloud>> clouds;  // the target's parts at this leaf
-    std::unique_ptr<BackendTarget> target;              // null when no part kept enough points
+    std::unique_ptr<BackendTarget> target;  // null when no part kept enough points
+  };
+  // A target part at each level's leaf, made when a level is first built.
+  struct CoarsePart {
+    const BackendCloud* cloud = nullptr;
+    std::array<std::unique_ptr<BackendCloud>, kLevels> levels;  // null: too few points at that leaf
+    std::array<bool, kLevels> made{};
   };
 
   std::unique_ptr<BackendCloud> coarse_cloud(const BackendCloud& cloud, float leaf);
-  Level build_level(float source_leaf);
+  Level build_level(std::size_t l, float source_leaf);
 
   Backend& backend_;
   OdometryParams params_;
   RegistrationParams coarse_;
   std::vector<TargetPart> parts_;
-  std::vector<Level> levels_;  // coarsest first; empty until needed
+  std::vector<CoarsePart> coarse_parts_;  // one per part
+  std::vector<Level> levels_;             // coarsest first; empty until a frame needs them
 };
 
 }  // namespace canyon

@@ -53,6 +53,16 @@ TEST(FrameHealth, TooFewMatchedPointsFailAPointWiseMethodOnly) {
   EXPECT_EQ(assess_frame(f, true, lenient).verdict, FrameVerdict::kOk);
 }
 
+TEST(FrameHealth, AShareFarBelowTheRecentFramesFails) {
+  FrameResult f = registered_frame();
+  f.registration.inliers = 550;  // passes the absolute 50%
+  EXPECT_EQ(assess_frame(f, true, HealthParams{}).verdict, FrameVerdict::kOk);
+  EXPECT_EQ(assess_frame(f, true, HealthParams{}, 0.65).verdict, FrameVerdict::kOk);
+  const FrameHealth h = assess_frame(f, true, HealthParams{}, 0.9);
+  EXPECT_EQ(h.verdict, FrameVerdict::kFailed);
+  EXPECT_EQ(h.reason, "55% of the points matched, under 80% of the recent frames' 90%");
+}
+
 TEST(FrameHealth, AnUnconstrainedTranslationIsDegenerateWhateverTheScale) {
   for (const double scale : {1e-3, 1.0, 1e6}) {
     FrameResult f = registered_frame();
