@@ -5,6 +5,10 @@ target_link_libraries(canyon_io_test_fixtures PUBLIC canyon canyon_test_support 
 canyon_test(test_scan_io test_scan_round_trip.cpp test_pcd_fields.cpp test_ply_fields.cpp test_malformed_scans.cpp)
 target_link_libraries(test_scan_io PRIVATE canyon_io_test_fixtures liblzf::liblzf)
 
+# Bad input, one table row per case: scans, trajectories, and scans the odometry cannot register.
+canyon_test(test_bad_input_table test_bad_input_table.cpp)
+target_link_libraries(test_bad_input_table PRIVATE canyon_io_test_fixtures liblzf::liblzf)
+
 canyon_test(test_real_scans test_real_scans.cpp)
 target_link_libraries(test_real_scans PRIVATE canyon_io_test_fixtures)
 
