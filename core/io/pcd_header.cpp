@@ -44,7 +44,7 @@ class HeaderParser {
       split_words(line, words);
       if (words.empty() || words[0][0] == '#') continue;
       if (first && !is_pcd_keyword(words[0])) {
-        fail("not a PCD file: the header starts with '" + std::string(words[0]) + "'");
+        throw_file_error(file_, "not a PCD file: the header starts with '" + std::string(words[0]) + "'");
       }
       first = false;
       const std::string_view key = words[0];
@@ -63,11 +63,17 @@ class HeaderParser {
         return header;
       }
     }
-    fail(first ? "empty header: not a PCD file" : "the header has no DATA line");
+    if (first) throw_file_error(file_, "empty header: not a PCD file");
+    fail("the header has no DATA line");
   }
 
   const RawHeader& raw() const { return raw_; }
-  [[noreturn]] void fail(const std::string& problem) const { throw_file_error(file_, problem); }
+  // A header whose last line ends the file without a line end was cut short: that is the problem to name,
+  // whatever the cut line then fails on.
+  [[noreturn]] void fail(const std::string& problem) const {
+    if (lines_.ended_inside_line()) throw_file_error(file_, "truncated: the file ends inside the header (" + problem + ")");
+    throw_file_error(file_, problem);
+  }
 
  private:
   std::string line_no() const { return std::to_string(lines_.line_number()); }

@@ -47,8 +47,11 @@ const char* encoding_name(PlyEncoding e) {
   return "binary_little_endian";
 }
 
-[[noreturn]] void fail_at(const std::filesystem::path& file, std::size_t line, const std::string& problem) {
-  throw_file_error(file, "line " + std::to_string(line) + ": " + problem);
+// A header line that ends the file without a line end was cut short: that is the problem to name first.
+[[noreturn]] void fail_at(const std::filesystem::path& file, const TextLines& lines, const std::string& problem) {
+  const std::string at = "line " + std::to_string(lines.line_number()) + ": " + problem;
+  if (lines.ended_inside_line()) throw_file_error(file, "truncated: the file ends inside the header (" + at + ")");
+  throw_file_error(file, at);
 }
 
 }  // namespace
@@ -68,7 +71,6 @@ PlyHeader parse_ply_header(std::string_view bytes, const std::filesystem::path& 
   bool have_format = false;
   std::vector<std::string_view> w;
   while (lines.next(line)) {
-    const std::size_t at = lines.line_number();
     split_words(line, w);
     if (w.empty() || w[0] == "comment" || w[0] == "obj_info") continue;
     if (w[0] == "end_header") {
@@ -78,24 +80,24 @@ PlyHeader parse_ply_header(std::string_view bytes, const std::filesystem::path& 
       return header;
     }
     if (w[0] == "format") {
-      if (w.size() != 3 || w[2] != "1.0") fail_at(file, at, "expected 'format <encoding> 1.0'");
+      if (w.size() != 3 || w[2] != "1.0") fail_at(file, lines, "expected 'format <encoding> 1.0'");
       const auto encoding = encoding_of(w[1]);
-      if (!encoding) fail_at(file, at, "unknown format '" + std::string(w[1]) + "'" + kKnownFormats);
+      if (!encoding) fail_at(file, lines, "unknown format '" + std::string(w[1]) + "'" + kKnownFormats);
       header.encoding = *encoding;
       have_format = true;
     } else if (w[0] == "element") {
       uint64_t count = 0;
-      if (w.size() != 3 || !parse_number(w[2], count)) fail_at(file, at, "expected 'element <name> <count>'");
+      if (w.size() != 3 || !parse_number(w[2], count)) fail_at(file, lines, "expected 'element <name> <count>'");
       header.elements.push_back({std::string(w[1]), static_cast<std::size_t>(count), {}});
     } else if (w[0] == "property") {
-      if (header.elements.empty()) fail_at(file, at, "property before any element");
+      if (header.elements.empty()) fail_at(file, lines, "property before any element");
       PlyProperty p;
       const bool is_list = w.size() >= 2 && w[1] == "list";
       if (w.size() != (is_list ? 5u : 3u)) {
-        fail_at(file, at, "expected 'property <type> <name>' or 'property list <count type> <type> <name>'");
+        fail_at(file, lines, "expected 'property <type> <name>' or 'property list <count type> <type> <name>'");
       }
       for (std::size_t k = 1; k + 1 < w.size(); ++k) {
-        if (w[k] != "list" && !parse_type(w[k])) fail_at(file, at, "unknown property type '" + std::string(w[k]) + "'");
+        if (w[k] != "list" && !parse_type(w[k])) fail_at(file, lines, "unknown property type '" + std::string(w[k]) + "'");
       }
       const auto type = parse_type(is_list ? w[3] : w[1]);
       p.name = std::string(w.back());
@@ -103,7 +105,7 @@ PlyHeader parse_ply_header(std::string_view bytes, const std::filesystem::path& 
       p.is_list = is_list;
       header.elements.back().properties.push_back(std::move(p));
     } else {
-      fail_at(file, at, "unknown header keyword '" + std::string(w[0]) + "'");
+      fail_at(file, lines, "unknown header keyword '" + std::string(w[0]) + "'");
     }
   }
   throw_file_error(file, "the header has no end_header line");

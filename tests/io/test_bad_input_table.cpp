@@ -182,6 +182,15 @@ std::vector<Row> scan_rows() {
             "truncated: expected 8 bytes of binary_compressed sizes, found 3"),
       error("pcd_header_cut_between_lines", s, "h.pcd", [] { return std::string("VERSION 0.7\nFIELDS x y z\n"); },
             "the header has no DATA line"),
+      error("pcd_header_cut_inside_data_line", s, "h.pcd",
+            [] {
+              const std::string h = xyzi(10, "binary");
+              return h.substr(0, h.size() - 5);
+            },
+            "truncated: the file ends inside the header"),
+      error("ply_header_cut_inside_a_line", s, "h.ply",
+            [] { return "ply\nformat binary_little_endian 1.0\nelement vertex 2\nproperty flo"; },
+            "truncated: the file ends inside the header"),
       error("ply_binary_truncated", s, "p.ply",
             [] { return "ply\nformat binary_little_endian 1.0\n" + kPlyXyz + "end_header\n" + floats(5); },
             "truncated: expected 24 bytes of point data, found 20"),

@@ -21,6 +21,8 @@ class TextLines {
   // Offset of the first byte after the line last returned.
   std::size_t offset() const { return offset_; }
   std::size_t remaining_bytes() const { return offset_ < text_.size() ? text_.size() - offset_ : 0; }
+  // The line last returned ran to the end of the text without a line end: a file cut short inside it.
+  bool ended_inside_line() const { return offset_ == text_.size() && !text_.empty() && text_.back() != '\n'; }
 
  private:
   std::string_view text_;
