@@ -14,3 +14,7 @@ set_tests_properties(install_and_build_example PROPERTIES FIXTURES_REQUIRED exam
 
 canyon_test(test_cli_recordings test_cli_recordings.cpp)
 add_dependencies(test_cli_recordings canyon_cli)
+
+# Numeric flags out of range, one table row per case.
+canyon_test(test_cli_flag_table test_cli_flag_table.cpp)
+add_dependencies(test_cli_flag_table canyon_cli)
