@@ -44,6 +44,7 @@ struct Options {
   int threads = 0;
   uint64_t seed = 1;
   bool scan_to_model = false;
+  bool simulate_only = false;  // the control: the simulator's own memory, without the odometry
 };
 
 struct Tally {
@@ -63,9 +64,14 @@ void print_summary(const Options& o, const std::vector<MemorySample>& samples, c
   const double measured = double(end.frame - std::min(end.frame, o.warmup));
   // Trajectory holds a stamp and an Isometry3d a frame; its vectors double their capacity as they fill.
   const double trajectory_kb = 1000.0 * double(sizeof(double) + sizeof(Eigen::Isometry3d)) / 1024.0;
-  std::printf("bench_soak: %s %s, %s backend, %s preset, %s, %zu frames, seed %llu\n", o.method.c_str(),
-              o.scan_to_model ? "scan-to-model" : "scan-to-scan", o.backend.c_str(), o.preset.c_str(),
-              o.sensor.c_str(), end.frame, static_cast<unsigned long long>(o.seed));
+  if (o.simulate_only) {
+    std::printf("bench_soak: the simulator alone, %s preset, %s, %zu frames, seed %llu\n", o.preset.c_str(),
+                o.sensor.c_str(), end.frame, static_cast<unsigned long long>(o.seed));
+  } else {
+    std::printf("bench_soak: %s %s, %s backend, %s preset, %s, %zu frames, seed %llu\n", o.method.c_str(),
+                o.scan_to_model ? "scan-to-model" : "scan-to-scan", o.backend.c_str(), o.preset.c_str(),
+                o.sensor.c_str(), end.frame, static_cast<unsigned long long>(o.seed));
+  }
   std::printf("rss: %.1f MB at frame %zu, %.1f MB at frame %zu (%+.1f MB)\n", warm->rss_mb, warm->frame, end.rss_mb,
               end.frame, end.rss_mb - warm->rss_mb);
   std::printf("rss slope from frame %zu: %.1f KB per 1000 frames (the trajectory's own: %.1f KB per 1000 frames)\n",
@@ -80,6 +86,7 @@ void print_summary(const Options& o, const std::vector<MemorySample>& samples, c
     std::printf("ms per frame after the warm-up: odometry %.2f, simulation %.2f\n", t.odometry_ms / measured,
                 t.simulation_ms / measured);
   }
+  if (o.simulate_only) return;
   std::printf("frames: %zu ok, %zu degenerate, %zu recovered, %zu failed, %zu skipped\n", t.verdicts[0],
               t.verdicts[1], t.verdicts[2], t.verdicts[3], t.skipped);
   std::printf("end-point drift: %.2f m over %.0f m driven (%.2f%%), %.2f deg\n", canyon::translation_norm(drift),
@@ -97,6 +104,7 @@ int main(int argc, char** argv) {
   app.add_option("--threads", o.threads, "CPU threads (0: OpenMP's default)")->capture_default_str();
   app.add_option("--frames", o.frames, "frames to run")->capture_default_str()->check(CLI::PositiveNumber);
   app.add_flag("--scan-to-model", o.scan_to_model, "register to the local map of keyframes");
+  app.add_flag("--simulate-only", o.simulate_only, "simulate the frames and skip the odometry (the control run)");
   app.add_option("--every", o.every, "frames between memory samples")->capture_default_str()->check(CLI::PositiveNumber);
   app.add_option("--warmup", o.warmup, "frames before the slope is measured")->capture_default_str();
   app.add_option("--preset", o.preset, "simulator preset: open, canyon, corridor or viaduct")->capture_default_str();
@@ -138,9 +146,11 @@ int main(int argc, char** argv) {
       const double sim_ms = ms_since(sim_start);
       const auto odo_start = Clock::now();
       try {
-        const canyon::FrameResult r = odometry.add_frame(frame.cloud, frame.record.stamp);
-        ++tally.verdicts[static_cast<int>(r.health.verdict)];
-        last_estimate = r.T_world_frame;
+        if (!o.simulate_only) {
+          const canyon::FrameResult r = odometry.add_frame(frame.cloud, frame.record.stamp);
+          ++tally.verdicts[static_cast<int>(r.health.verdict)];
+          last_estimate = r.T_world_frame;
+        }
       } catch (const canyon::InputError& e) {
         ++tally.skipped;  // run_sequence skips such a scan too
         std::fprintf(stderr, "bench_soak: frame %zu skipped: %s\n", k, e.what());
