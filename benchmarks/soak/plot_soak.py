@@ -39,7 +39,8 @@ def main(argv):
         memory.plot(frames, rss, color=color, label=f"{label} RSS")
         if device:
             memory.plot(frames, device, color=color, linestyle=":", label=f"{label} device pool")
-        times.plot(frames, ms, color=color, label=label)
+        if any(ms):  # a --simulate-only run times no odometry
+            times.plot(frames, ms, color=color, label=label)
     memory.set_xlabel("frames done")
     memory.set_ylabel("resident memory [MB]")
     memory.legend()
