@@ -1,0 +1,60 @@
+#!/bin/bash
+# Recovery on the motion that breaks registration from a prediction (issue 12): simulated HDL-32E drives decimated
+# to 2 Hz (--stride 5) with the hand-held shake (20-40 deg and 3-5 m between frames), several seeds, each point-wise
+# method scan-to-scan and scan-to-model, recovery on and off. A frame fails when its motion from the previous frame
+# is more than 0.2 m or 2 deg off the truth. One Markdown row per run (benchmarks/RESULTS.md).
+# The sweeps are simulated without motion distortion: a shake of up to 90 deg/s bends a 0.1 s sweep by several
+# degrees, which only a per-point motion model (an IMU) could undo at 2 Hz.
+# Usage: hard_motion.sh [CANYON_BINARY] [WORK_DIR] [FRAMES] [METHODS] [THREADS]
+set -euo pipefail
+canyon=${1:-build/bin/canyon}
+work=${2:-/tmp/canyon_hard_motion}
+frames=${3:-60}
+methods=${4:-gicp vgicp}
+threads=${5:-2}
+python=/usr/bin/python3
+mkdir -p "$work"
+echo "| preset | seed | method | target | recovery | failed frames | ok / degenerate / recovered / failed | APE rmse m | recovery median ms | frame mean ms |"
+echo "|---|---|---|---|---|---|---|---|---|---|"
+for preset in open canyon; do
+  for seed in 1 2 3; do
+    seq=$work/$preset-$seed
+    [ -d "$seq" ] || "$canyon" simulate --preset $preset --frames "$frames" --seed $seed --stride 5 --handheld \
+                       --no-distortion -o "$seq" > /dev/null
+    for m in $methods; do
+      for target in scan model; do
+        for recovery in true false; do
+          out=$work/runs/$preset-$seed/$m-$target-$recovery
+          config=$work/recovery_$recovery.json
+          echo "{\"recovery\": {\"enabled\": $recovery}}" > "$config"
+          extra=()
+          [ $target = model ] && extra=(--scan-to-model)
+          "$canyon" odometry "$seq" --backend cpu --threads "$threads" --method "$m" --config "$config" "${extra[@]}" \
+            -o "$out" > /dev/null
+          $python - "$seq" "$out" "$preset" "$seed" "$m" "$target" "$recovery" <<'PY'
+import json, sys
+import numpy as np
+seq, out, preset, seed, method, target, recovery = sys.argv[1:8]
+def poses(path):
+    p = np.loadtxt(path).reshape(-1, 3, 4)
+    T = np.tile(np.eye(4), (len(p), 1, 1))
+    T[:, :3, :] = p
+    return T
+g, e = poses(seq + '/groundtruth_kitti.txt'), poses(out + '/poses_kitti.txt')
+failed = 0
+for k in range(1, len(e)):
+    d = np.linalg.inv(np.linalg.inv(g[k - 1]) @ g[k]) @ (np.linalg.inv(e[k - 1]) @ e[k])
+    angle = np.degrees(np.arccos(np.clip((np.trace(d[:3, :3]) - 1) / 2, -1, 1)))
+    failed += np.linalg.norm(d[:3, 3]) > 0.2 or angle > 2.0
+s = json.load(open(out + '/summary.json'))
+v, r = s['verdicts'], s['recovery']
+print('| %s | %s | %s | %s | %s | %d of %d | %d / %d / %d / %d | %.3f | %s | %.1f |' % (
+    preset, seed, method, target, 'on' if recovery == 'true' else 'off', failed, len(e) - 1, v['ok'],
+    v['degenerate'], v['recovered'], v['failed'], s['accuracy']['ape_translation_m']['rmse'],
+    '%.1f (%d frames)' % (r['median_ms'], r['frames']) if r['frames'] else '-', s['time_ms']['total']['mean']))
+PY
+        done
+      done
+    done
+  done
+done
