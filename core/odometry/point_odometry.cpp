@@ -13,6 +13,11 @@ namespace {
 // The frames whose median share of matched points is a frame's yardstick (health.min_relative_inlier_ratio).
 constexpr std::size_t kRecentFrames = 10;
 
+// Frames failing in a row before the track is taken as lost: the target (scan-to-scan) or the local map
+// (scan-to-model) then starts again from the last of them, at its predicted pose, so that the frames after it
+// are registered to a scan that overlaps them rather than to one the sensor has left behind.
+constexpr int kRestartAfterFailures = 2;
+
 // Beyond this many periods without a frame, extrapolating the last motion says nothing more.
 constexpr int kMaxExtrapolatedPeriods = 10;
 
@@ -117,7 +122,7 @@ FrameResult PointOdometry::add_frame(const PointCloud& scan, double stamp) {
   Eigen::Isometry3d T_world_frame = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d velocity = velocity_;
   double motion_period = last_period_;
-  bool failed = false;
+  bool keep_out = false;  // the frame enters no target or map
   if (!first) {
     r.registration = frame.registration;
     if (!r.registration.T_target_source.matrix().allFinite()) {
@@ -131,13 +136,19 @@ FrameResult PointOdometry::add_frame(const PointCloud& scan, double stamp) {
       for (int k = 0; k < steps; ++k) motion = motion * velocity_;
       recover(r, *frame.cloud, motion);
     }
-    failed = r.health.verdict == FrameVerdict::kFailed;
-    if (failed) {
+    if (r.health.verdict == FrameVerdict::kFailed) {
       // Neither the pose nor the motion of a lost frame is trusted: it keeps the prediction, the motion model
-      // keeps the last good velocity, and the frame enters no target or map.
+      // keeps the last good velocity, and the frame enters no target or map, unless the track is lost.
       T_world_frame = prediction;
       r.health.reason += "; kept the prediction";
+      keep_out = ++failed_in_a_row_ < kRestartAfterFailures;
+      if (!keep_out) {
+        r.health.reason += "; the track restarts from it";
+        restart_ = true;
+        failed_in_a_row_ = 0;
+      }
     } else {
+      failed_in_a_row_ = 0;
       recent_inlier_ratios_.push_back(double(r.registration.inliers) / double(std::max<std::size_t>(r.points, 1)));
       if (recent_inlier_ratios_.size() > kRecentFrames) recent_inlier_ratios_.pop_front();
       T_world_frame = T_world_target_ * r.registration.T_target_source;
@@ -149,7 +160,7 @@ FrameResult PointOdometry::add_frame(const PointCloud& scan, double stamp) {
     r.health = {FrameVerdict::kOk, "first frame"};
   }
   r.T_world_frame = T_world_frame;
-  if (failed) {
+  if (keep_out) {
     r.times.total = total.lap();
     trajectory_.push_back(stamp, T_world_frame);
     return r;
@@ -168,6 +179,7 @@ FrameResult PointOdometry::add_frame(const PointCloud& scan, double stamp) {
   last_period_ = motion_period;
   if (params_.scan_to_model) {
     r.times.map = stage.lap();
+    if (restart_) keyframes_.clear();
     if (is_new_keyframe(T_world_frame)) {
       keyframes_.push_back({std::move(cloud), T_world_frame});
       while (int(keyframes_.size()) > params_.keyframes.window) keyframes_.pop_front();
@@ -183,6 +195,7 @@ FrameResult PointOdometry::add_frame(const PointCloud& scan, double stamp) {
     r.times.map = stage.lap();
     r.keyframe = true;
   }
+  restart_ = false;
   r.times.total = total.lap();
   trajectory_.push_back(stamp, T_world_frame);
   return r;

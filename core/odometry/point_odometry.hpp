@@ -45,6 +45,8 @@ class PointOdometry final : public OdometryPipeline {
   Eigen::Isometry3d T_world_target_ = Eigen::Isometry3d::Identity();
   std::deque<Keyframe> keyframes_;
   std::deque<double> recent_inlier_ratios_;
+  int failed_in_a_row_ = 0;
+  bool restart_ = false;  // this frame restarts the track (kRestartAfterFailures)
 };
 
 }  // namespace canyon

@@ -84,6 +84,36 @@ TEST(OdometryFailures, ANonFinitePoseKeepsThePredictionAndTheRunGoesOn) {
   EXPECT_EQ(odometry.trajectory().size(), 4u);
 }
 
+// Two failures in a row: the track is lost, and the second failed frame, at its predicted pose, becomes the
+// target that the next frame registers to.
+TEST(OdometryFailures, TheSecondFailureInARowRestartsTheTrackFromIt) {
+  const test::SyntheticScene scene = test::make_street_scene(3);
+  const auto scan_at = [&](double x) {
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    T.translation() = Eigen::Vector3d(x, 0.0, 1.8);
+    return test::scan_scene(scene, T);
+  };
+  DivergingBackend backend;
+  OdometryParams params;
+  params.method = "gicp";
+  Odometry odometry(backend, params);
+  odometry.add_frame(scan_at(0.0), 0.0);
+  odometry.add_frame(scan_at(1.0), 0.1);
+  backend.diverge = true;
+  const FrameResult first = odometry.add_frame(scan_at(2.0), 0.2);
+  const FrameResult second = odometry.add_frame(scan_at(3.0), 0.3);
+  EXPECT_EQ(first.health.verdict, FrameVerdict::kFailed);
+  EXPECT_FALSE(first.keyframe);
+  EXPECT_EQ(first.health.reason.find("restarts"), std::string::npos) << first.health.reason;
+  EXPECT_EQ(second.health.verdict, FrameVerdict::kFailed);
+  EXPECT_TRUE(second.keyframe);
+  EXPECT_NE(second.health.reason.find("the track restarts from it"), std::string::npos) << second.health.reason;
+  backend.diverge = false;
+  const FrameResult after = odometry.add_frame(scan_at(4.0), 0.4);
+  EXPECT_EQ(after.health.verdict, FrameVerdict::kOk) << after.health.reason;
+  EXPECT_NEAR((second.T_world_frame.inverse() * after.T_world_frame).translation().x(), 1.0, 0.05);
+}
+
 // Stamps 0.1 s apart, then a gap of 0.3 s: the guess covers the three periods, and the motion per period
 // stays the same, so the frame after the gap is guessed 1 m on again.
 TEST(OdometryFailures, TheGuessSpansPeriodsWithoutAFrame) {
