@@ -14,6 +14,14 @@
 namespace canyon {
 namespace {
 
+// A sweep of street scene 3 from x metres along the street, 1.8 m up.
+PointCloud scan_at(double x) {
+  static const test::SyntheticScene scene = test::make_street_scene(3);
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.translation() = Eigen::Vector3d(x, 0.0, 1.8);
+  return test::scan_scene(scene, T);
+}
+
 // The CPU backend, except that while `diverge` is set every linearisation is a unit H with a huge b: the
 // Gauss-Newton step is finite (1e300) and its exponential is not.
 class DivergingBackend final : public Backend {
@@ -52,12 +60,6 @@ class DivergingBackend final : public Backend {
 };
 
 TEST(OdometryFailures, ANonFinitePoseKeepsThePredictionAndTheRunGoesOn) {
-  const test::SyntheticScene scene = test::make_street_scene(3);
-  const auto scan_at = [&](double x) {
-    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-    T.translation() = Eigen::Vector3d(x, 0.0, 1.8);
-    return test::scan_scene(scene, T);
-  };
   DivergingBackend backend;
   OdometryParams params;
   params.method = "gicp";
@@ -87,12 +89,6 @@ TEST(OdometryFailures, ANonFinitePoseKeepsThePredictionAndTheRunGoesOn) {
 // Two failures in a row: the track is lost, and the second failed frame, at its predicted pose, becomes the
 // target that the next frame registers to.
 TEST(OdometryFailures, TheSecondFailureInARowRestartsTheTrackFromIt) {
-  const test::SyntheticScene scene = test::make_street_scene(3);
-  const auto scan_at = [&](double x) {
-    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-    T.translation() = Eigen::Vector3d(x, 0.0, 1.8);
-    return test::scan_scene(scene, T);
-  };
   DivergingBackend backend;
   OdometryParams params;
   params.method = "gicp";
@@ -117,12 +113,6 @@ TEST(OdometryFailures, TheSecondFailureInARowRestartsTheTrackFromIt) {
 // Stamps 0.1 s apart, then a gap of 0.3 s: the guess covers the three periods, and the motion per period
 // stays the same, so the frame after the gap is guessed 1 m on again.
 TEST(OdometryFailures, TheGuessSpansPeriodsWithoutAFrame) {
-  const test::SyntheticScene scene = test::make_street_scene(3);
-  const auto scan_at = [&](double x) {
-    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-    T.translation() = Eigen::Vector3d(x, 0.0, 1.8);
-    return test::scan_scene(scene, T);
-  };
   cpu::CpuBackend backend(2);
   Odometry odometry(backend, OdometryParams{});
   odometry.add_frame(scan_at(0.0), 0.0);
