@@ -29,7 +29,7 @@ if [[ " $steps " == *" asan "* ]]; then
   left_out='FeatureOdometry\.(TracksASimulatedCanyonDriveNearGicp|UnusableScansKeepThePredictionWithAReason|PosesAreBitIdenticalForOneTwoAndThreeThreads)'
   left_out+='|Determinism\.PosesBitIdenticalForAnyThreadCount|BenchMatrix\.(WorkflowOnTwoCoresGivesTheSameReport|BenchWritesTablesSummaryAndFigures)'
   left_out+='|Drift\.ScanToModelDriftsLessThanScanToScan|FeatureRealPair\.|FeatureMap\.TimingOf|install_and_build_example'
-  left_out+='|NdtAgainstPcl\.|SimRecovery\.'
+  left_out+='|NdtAgainstPcl\.'
   cmake -S "$root" -B "$root/build-asan" "${common[@]}" -DCANYON_SANITIZE=address,undefined >/dev/null
   cmake --build "$root/build-asan" --parallel "$(nproc)"
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
