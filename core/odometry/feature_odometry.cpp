@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/odometry/frame_health.hpp"
 #include "core/registration/methods.hpp"
 #include "core/types/error.hpp"
 
@@ -65,7 +66,8 @@ FeatureOdometry::FeatureOdometry(Backend& backend, const OdometryParams& params)
       variant_(feature_variant(params.method, params.loam)),
       map_(variant_.map),
       keyframes_(variant_.keyframes),
-      lidar_(params.loam.lidar) {
+      lidar_(params.loam.lidar),
+      health_(params.health) {
   if (variant_.range_image) lego_ = std::make_unique<features::LegoFrontEnd>(variant_.image, variant_.lego);
   if (!runs_on(find_method(params.method), backend.name())) {
     throw InputError(params.method + " does not run on the " + backend.name() + " backend");
@@ -289,6 +291,7 @@ FrameResult FeatureOdometry::add_frame(const PointCloud& scan, double stamp) {
   tracked_ = tracked;
   r.T_world_frame = variant_.deskew && !first ? tracked * odometry.T_start_end.inverse() : tracked;
   ++frames_;
+  r.health = assess_frame(r, false, health_);
   r.times.total = total.lap();
   trajectory_.push_back(stamp, r.T_world_frame);
   return r;

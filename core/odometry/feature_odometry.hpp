@@ -68,6 +68,7 @@ class FeatureOdometry final : public OdometryPipeline {
   mapping::KeyframeMap keyframes_;
   double last_mapping_stamp_ = 0.0;
   std::string lidar_;
+  HealthParams health_;
   int mapping_outer_ = 0;
 };
 

@@ -26,7 +26,6 @@ class Odometry {
 
  private:
   OdometryParams params_;
-  bool point_wise_ = true;
   std::unique_ptr<OdometryPipeline> pipeline_;
 };
 

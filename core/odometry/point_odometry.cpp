@@ -65,8 +65,7 @@ void PointOdometry::recover(FrameResult& r, const BackendCloud& cloud, const Eig
   });
   r.recovery = {outcome.tried, time.lap(), outcome.hypothesis};
   r.times.optimize += r.recovery.ms;
-  const bool found = !outcome.hypothesis.empty();
-  if (found && judge(outcome.registration, typical).verdict != FrameVerdict::kFailed) {
+  if (outcome.accepted) {
     r.registration = std::move(outcome.registration);
     r.health = {FrameVerdict::kRecovered, "from " + outcome.hypothesis + " (" + r.health.reason + ")"};
     return;
@@ -75,7 +74,9 @@ void PointOdometry::recover(FrameResult& r, const BackendCloud& cloud, const Eig
   // best hypothesis, still passes the absolute tests, the scene changed (every hypothesis ends at the same
   // share): that registration stands.
   RegistrationResult best = r.registration;
-  if (found && better_registration(outcome.registration, best)) best = std::move(outcome.registration);
+  if (!outcome.hypothesis.empty() && better_registration(outcome.registration, best)) {
+    best = std::move(outcome.registration);
+  }
   const FrameHealth absolute = judge(best, 0.0);
   if (absolute.verdict == FrameVerdict::kFailed) {
     r.health.reason += "; " + std::to_string(outcome.tried) + " hypotheses failed too";

@@ -96,7 +96,7 @@ RecoveryOutcome Recovery::run(const FrameStep& step, const BackendTarget& fine_t
   std::vector<std::unique_ptr<BackendCloud>> sources;
   for (const Level& level : levels_) sources.push_back(level.target ? coarse_cloud(cloud, level.source_leaf) : nullptr);
 
-  // Every hypothesis coarse to fine, ranked by the share of the frame's coarsest-but-one points matched...
+  // Every hypothesis coarse to fine, ranked by the share of the frame's points matched at the last level...
   struct Candidate {
     Eigen::Isometry3d T;
     double score;
@@ -127,6 +127,7 @@ RecoveryOutcome Recovery::run(const FrameStep& step, const BackendTarget& fine_t
     if (best.hypothesis.empty() || accepted || better_registration(fine, best.registration)) {
       best.registration = std::move(fine);
       best.hypothesis = c.from->name;
+      best.accepted = accepted;
     }
     if (accepted) break;
   }

@@ -35,6 +35,7 @@ struct RecoveryOutcome {
   RegistrationResult registration;  // the winner's, by the method itself
   std::string hypothesis;           // the winner's name
   int tried = 0;                    // hypotheses the method ran from
+  bool accepted = false;            // `accept` took the registration
 };
 
 class Recovery {
