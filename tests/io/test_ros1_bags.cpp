@@ -280,6 +280,66 @@ std::string bag_record(const std::vector<std::string>& fields, const std::string
   return out + data;
 }
 
+// Offsets into a bag's bytes: its records (header length, header, data length, data) and their fields.
+struct BagBytes {
+  const std::string& bytes;
+  std::size_t u32(std::size_t at) const {
+    uint32_t v = 0;
+    std::memcpy(&v, bytes.data() + at, 4);
+    return v;
+  }
+  bool has_op(std::size_t at, char op) const {
+    return bytes.substr(at + 4, u32(at)).find(std::string("op=") + op) != std::string::npos;
+  }
+  std::size_t data_length_at(std::size_t at) const { return at + 4 + u32(at); }
+  std::size_t data_at(std::size_t at) const { return data_length_at(at) + 4; }
+  std::size_t next(std::size_t at) const { return data_at(at) + u32(data_length_at(at)); }
+  // The first record of `op` from `at` on.
+  std::size_t find(std::size_t at, char op) const {
+    while (!has_op(at, op)) at = next(at);
+    return at;
+  }
+};
+
+void put_u32(std::string& bytes, std::size_t at, uint32_t v) { std::memcpy(bytes.data() + at, &v, 4); }
+
+// Found by tests/fuzz in CI: a message record inside a chunk whose data length runs past the chunk. The index
+// pointed at it, and rosbag_storage copies that many bytes out of its chunk buffer without checking.
+TEST(Ros1BagErrors, AMessageRecordPastTheEndOfItsChunkIsNeverGivenToTheLibrary) {
+  CANYON_REQUIRE_DATA(kPairBag);
+  std::string bytes = test::read_file(data(kPairBag));
+  const BagBytes bag_bytes{bytes};
+  const std::size_t message = bag_bytes.find(bag_bytes.data_at(bag_bytes.find(13, '\x05')), '\x02');
+  const std::size_t length_at = bag_bytes.data_length_at(message);
+  put_u32(bytes, length_at, uint32_t(bag_bytes.u32(length_at) + 4096));  // past its chunk, still inside the file
+  const fs::path bad = test::temp_dir("ros1_errors") / "long_message.bag";
+  test::write_file(bad, bytes);
+  const auto bag = open_recording(bad);
+  ASSERT_EQ(bag->warnings().size(), 1u);
+  EXPECT_NE(bag->warnings()[0].find("points at a record that runs past the end of its chunk"), std::string::npos)
+      << bag->warnings()[0];
+  ASSERT_EQ(bag->size(), 1u);  // the second chunk's message, read in record order
+  EXPECT_GT(bag->read(0).size(), 60000u);
+}
+
+// Found by tests/fuzz: a connection record whose data (a header of its own) has a field longer than the data.
+// rosbag_storage's header parser copies the field before it checks that it fits.
+TEST(Ros1BagErrors, AMalformedConnectionHeaderIsNeverGivenToTheLibrary) {
+  CANYON_REQUIRE_DATA(kPairBag);
+  std::string bytes = test::read_file(data(kPairBag));
+  const BagBytes bag_bytes{bytes};
+  const std::size_t connection = bag_bytes.find(13, '\x07');
+  const std::size_t first_field = bag_bytes.data_at(connection);
+  put_u32(bytes, first_field, uint32_t(bag_bytes.u32(bag_bytes.data_length_at(connection)) + 100));
+  const fs::path bad = test::temp_dir("ros1_errors") / "long_field.bag";
+  test::write_file(bad, bytes);
+  // The record reader finds the first chunk's own copy of the connection, well formed.
+  const auto bag = open_recording(bad);
+  ASSERT_EQ(bag->warnings().size(), 1u);
+  EXPECT_NE(bag->warnings()[0].find("has a malformed connection header"), std::string::npos) << bag->warnings()[0];
+  EXPECT_EQ(bag->size(), 2u);
+}
+
 // Found by tests/fuzz: lengths and sizes that the file cannot hold were allocated for (up to 4 GiB) by rosbag_storage
 // and by canyon's record reader, before either found the file too short. Neither is given such a bag now.
 TEST(Ros1BagErrors, LengthsPastTheEndOfTheFileAreRefusedBeforeAllocating) {

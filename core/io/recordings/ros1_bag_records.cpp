@@ -15,6 +15,7 @@
 
 #include "core/io/detail/file_bytes.hpp"
 #include "core/io/recordings/ros1_messages.hpp"
+#include "core/types/error.hpp"
 
 namespace canyon::io_detail {
 namespace {
@@ -89,6 +90,49 @@ struct ChunkEntry {
   std::size_t stored = 0, uncompressed = 0;
 };
 
+void read_at(std::FILE* file, long offset, char* out, std::size_t n, const std::string& where) {
+  if (std::fseek(file, offset, SEEK_SET) != 0 || std::fread(out, 1, n, file) != n) {
+    throw_file_error(where, "cannot read " + std::to_string(n) + " bytes at offset " + std::to_string(offset));
+  }
+}
+
+enum class Decoded { kWhole, kRefused, kShort };
+
+// A chunk's records from its stored bytes: kRefused when the decompressor fails (rosbag_storage refuses such a chunk
+// too), kShort when it gives fewer bytes than the chunk's size field says.
+Decoded decode_chunk(std::string stored, const ChunkEntry& chunk, std::string& out) {
+  if (chunk.compression == "none") {
+    out = std::move(stored);
+    return Decoded::kWhole;
+  }
+  // Left uninitialised: a corrupt size costs address space, not memory, until the decompressor fails.
+  const std::unique_ptr<char[]> buffer(new char[chunk.uncompressed]);
+  unsigned int size = static_cast<unsigned int>(chunk.uncompressed);
+  int rc = 1;
+  if (chunk.compression == "bz2") {
+    rc = BZ2_bzBuffToBuffDecompress(buffer.get(), &size, stored.data(), static_cast<unsigned int>(stored.size()), 0, 0);
+    rc = rc == BZ_OK ? 0 : rc;
+  } else if (chunk.compression == "lz4") {
+    rc = roslz4_buffToBuffDecompress(stored.data(), static_cast<unsigned int>(stored.size()), buffer.get(), &size);
+  }
+  if (rc != 0) return Decoded::kRefused;
+  if (size != chunk.uncompressed) return Decoded::kShort;
+  out.assign(buffer.get(), size);
+  return Decoded::kWhole;
+}
+
+void load_chunk(std::FILE* file, long offset, const ChunkEntry& chunk, std::string& out, const std::string& where) {
+  std::string stored(chunk.stored, '\0');
+  read_at(file, offset, stored.data(), stored.size(), where);
+  if (chunk.compression != "none" && chunk.compression != "bz2" && chunk.compression != "lz4") {
+    throw_file_error(where, "chunk at offset " + std::to_string(offset) + " has unknown compression '" +
+                                chunk.compression + "'");
+  }
+  if (decode_chunk(std::move(stored), chunk, out) != Decoded::kWhole) {
+    throw_file_error(where, "corrupt " + chunk.compression + " chunk at offset " + std::to_string(offset));
+  }
+}
+
 class RecordMessages final : public Ros1Messages {
  public:
   RecordMessages(const std::filesystem::path& path, std::string& warning) : path_(path) {
@@ -127,12 +171,12 @@ class RecordMessages final : public Ros1Messages {
     const MessageEntry& e = entries_[selected_[i]];
     if (e.chunk_offset < 0) {
       out.resize(e.size);
-      read_at(long(e.offset), out.data(), e.size, where);
+      read_at(file_.get(), long(e.offset), out.data(), e.size, where);
       return;
     }
     if (cached_chunk_ != e.chunk_offset) {
       cached_chunk_ = -1;
-      load_chunk(e.chunk_offset, chunks_.at(e.chunk_offset), cache_, where);
+      load_chunk(file_.get(), e.chunk_offset, chunks_.at(e.chunk_offset), cache_, where);
       cached_chunk_ = e.chunk_offset;
     }
     out.assign(cache_, e.offset, e.size);
@@ -142,38 +186,6 @@ class RecordMessages final : public Ros1Messages {
   struct Connection {
     std::string name, type;
   };
-
-  void read_at(long offset, char* out, std::size_t n, const std::string& where) {
-    if (std::fseek(file_.get(), offset, SEEK_SET) != 0 || std::fread(out, 1, n, file_.get()) != n) {
-      throw_file_error(where, "cannot read " + std::to_string(n) + " bytes at offset " + std::to_string(offset));
-    }
-  }
-
-  void load_chunk(long offset, const ChunkEntry& chunk, std::string& out, const std::string& where) {
-    std::string stored(chunk.stored, '\0');
-    read_at(offset, stored.data(), stored.size(), where);
-    if (chunk.compression == "none") {
-      out = std::move(stored);
-      return;
-    }
-    // Left uninitialised: a corrupt size costs address space, not memory, until the decompressor fails.
-    const std::unique_ptr<char[]> buffer(new char[chunk.uncompressed]);
-    unsigned int size = static_cast<unsigned int>(chunk.uncompressed);
-    int rc = 0;
-    if (chunk.compression == "bz2") {
-      rc = BZ2_bzBuffToBuffDecompress(buffer.get(), &size, stored.data(), static_cast<unsigned int>(stored.size()), 0, 0);
-      rc = rc == BZ_OK ? 0 : rc;
-    } else if (chunk.compression == "lz4") {
-      rc = roslz4_buffToBuffDecompress(stored.data(), static_cast<unsigned int>(stored.size()), buffer.get(), &size);
-    } else {
-      throw_file_error(where, "chunk at offset " + std::to_string(offset) + " has unknown compression '" +
-                                  chunk.compression + "'");
-    }
-    if (rc != 0 || size != chunk.uncompressed) {
-      throw_file_error(where, "corrupt " + chunk.compression + " chunk at offset " + std::to_string(offset));
-    }
-    out.assign(buffer.get(), size);
-  }
 
   void add_connection(const Fields& header, std::string_view data) {
     Fields details;
@@ -193,7 +205,7 @@ class RecordMessages final : public Ros1Messages {
 
   void index_chunk(long data_offset, const ChunkEntry& chunk) {
     std::string bytes;
-    load_chunk(data_offset, chunk, bytes, path_.string());
+    load_chunk(file_.get(), data_offset, chunk, bytes, path_.string());
     std::string_view rest = bytes, header, data;
     Fields fields;
     while (next_record(rest, header, data)) {
@@ -241,7 +253,7 @@ class RecordMessages final : public Ros1Messages {
         index_chunk(data_offset, {field_text(fields, "compression"), data_size, *size});
       } else if (op == kConnection) {
         std::string data(data_size, '\0');
-        read_at(data_offset, data.data(), data_size, path_.string());
+        read_at(file_.get(), data_offset, data.data(), data_size, path_.string());
         add_connection(fields, data);
       } else if (op == kMessage) {
         add_message(fields, -1, std::size_t(data_offset), data_size);
@@ -288,9 +300,13 @@ std::string index_problem(const std::filesystem::path& path, std::size_t& larges
   std::map<uint64_t, uint32_t> chunks;  // uncompressed size by record offset
   std::vector<uint64_t> records, chunk_positions;
   uint64_t index_pos = 0;
-  std::size_t chunk_size = 0;  // of the chunk the index data records that follow it point into
+  // The chunk the index data records that follow it point into, its file offset, and its records once read.
+  ChunkEntry chunk;
+  long chunk_at = -1;
+  std::string chunk_bytes;
+  enum { kUnread, kDecoded, kRefused } chunk_state = kUnread;
   std::string header, data;
-  Fields fields;
+  Fields fields, record_fields;
   for (uint64_t at = kMagic.size(); at < file_size;) {
     const std::string where = "the record at byte " + std::to_string(at);
     uint32_t header_size = 0, data_size = 0;
@@ -309,20 +325,53 @@ std::string index_problem(const std::filesystem::path& path, std::size_t& larges
     if (op == kBagHeader) index_pos = field_value<uint64_t>(fields, "index_pos").value_or(0);
     if (op == kChunkInfo) chunk_positions.push_back(field_value<uint64_t>(fields, "chunk_pos").value_or(0));
     if (op == kChunk) {
-      chunk_size = field_value<uint32_t>(fields, "size").value_or(0);
-      if (chunk_size > kMaxChunkBytes) return where + " claims a chunk of " + std::to_string(chunk_size) + " bytes";
-      chunks[at] = uint32_t(chunk_size);
-      largest_chunk = std::max(largest_chunk, chunk_size);
+      chunk = {field_text(fields, "compression"), data_size, field_value<uint32_t>(fields, "size").value_or(0)};
+      chunk_at = long(at + 8 + header_size);
+      chunk_state = kUnread;
+      if (chunk.uncompressed > kMaxChunkBytes) return where + " claims a chunk of " + std::to_string(chunk.uncompressed) + " bytes";
+      // rosbag_storage keeps an uncompressed chunk's stored bytes and trusts its size field to match them.
+      if (chunk.compression == "none" && chunk.stored != chunk.uncompressed) {
+        return where + " is an uncompressed chunk of " + std::to_string(chunk.stored) + " bytes whose size field says " +
+               std::to_string(chunk.uncompressed);
+      }
+      chunks[at] = uint32_t(chunk.uncompressed);
+      largest_chunk = std::max(largest_chunk, chunk.uncompressed);
     }
-    if (op == kIndexData) {  // every entry must point into the chunk before it
+    if (op == kIndexData) {  // every entry must point at a whole record of the chunk before it
       data.resize(data_size);
       if (std::fread(data.data(), 1, data_size, file.get()) != data_size) return where + " cannot be read";
       if (data_size % kIndexEntryBytes != 0) return where + " has index entries of a size other than 12 bytes";
       for (std::size_t k = 8; k < data.size(); k += kIndexEntryBytes) {
         uint32_t offset = 0;
         std::memcpy(&offset, data.data() + k, 4);
-        if (offset >= chunk_size) return where + " points past the end of its chunk";
+        if (offset >= chunk.uncompressed) return where + " points past the end of its chunk";
+        // rosbag_storage copies a message's bytes out of the chunk by the lengths its record gives, unchecked.
+        if (chunk_state == kUnread) {
+          const long resume = std::ftell(file.get());
+          std::string stored(chunk.stored, '\0');
+          if (std::fseek(file.get(), chunk_at, SEEK_SET) != 0 ||
+              std::fread(stored.data(), 1, stored.size(), file.get()) != stored.size()) {
+            return where + " follows a chunk that cannot be read";
+          }
+          const Decoded decoded = decode_chunk(std::move(stored), chunk, chunk_bytes);
+          if (decoded == Decoded::kShort) return where + " follows a chunk that decompresses to fewer bytes than its size";
+          chunk_state = decoded == Decoded::kWhole ? kDecoded : kRefused;
+          if (std::fseek(file.get(), resume, SEEK_SET) != 0) return where + " cannot be read";
+        }
+        if (chunk_state == kRefused) continue;  // each of its messages fails alone when read
+        std::string_view rest = std::string_view(chunk_bytes).substr(offset), record_header, record_data;
+        if (!next_record(rest, record_header, record_data)) {
+          return where + " points at a record that runs past the end of its chunk";
+        }
+        if (!parse_fields(record_header, record_fields)) return where + " points at a record with a malformed header";
       }
+      skip = false;
+    }
+    // Its data is a header too, and rosbag_storage's header parser reads a field's length before checking it fits.
+    if (op == kConnection) {
+      data.resize(data_size);
+      if (std::fread(data.data(), 1, data_size, file.get()) != data_size) return where + " cannot be read";
+      if (!parse_fields(data, record_fields)) return where + " has a malformed connection header";
       skip = false;
     }
     if (skip && std::fseek(file.get(), long(data_size), SEEK_CUR) != 0) return where + " cannot be skipped";
