@@ -67,6 +67,13 @@ RegistrationResult FrameStep::align(const BackendTarget& target, const BackendCl
   return canyon::align(backend_, target, cloud, guess, registration_);
 }
 
+RegistrationResult FrameStep::align_from_hypothesis(const BackendTarget& target, const BackendCloud& cloud,
+                                                    const Eigen::Isometry3d& hypothesis) const {
+  RegistrationParams params = registration_;
+  params.gauss_newton.degeneracy_ratio = 0.0;
+  return canyon::align(backend_, target, cloud, hypothesis, params);
+}
+
 std::unique_ptr<BackendTarget> FrameStep::target(const std::vector<TargetPart>& parts) const {
   return backend_.build_target(parts, target_params_);
 }

@@ -33,6 +33,10 @@ class FrameStep {
   FrameOutcome run(const PointCloud& scan, const BackendTarget* target, const Eigen::Isometry3d& guess) const;
   // The optimize stage alone: `cloud` (from run) registered to `target` from `guess`.
   RegistrationResult align(const BackendTarget& target, const BackendCloud& cloud, const Eigen::Isometry3d& guess) const;
+  // The same from a recovery hypothesis rather than the motion model's prediction: no solution remapping, since a
+  // hypothesis is not a pose to hold where the scene says little.
+  RegistrationResult align_from_hypothesis(const BackendTarget& target, const BackendCloud& cloud,
+                                           const Eigen::Isometry3d& hypothesis) const;
   std::unique_ptr<BackendTarget> target(const std::vector<TargetPart>& parts) const;
   std::unique_ptr<BackendTarget> target(const BackendCloud& cloud) const;
 

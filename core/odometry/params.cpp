@@ -84,7 +84,8 @@ json to_json(const OdometryParams& p) {
       {"solver", {{"max_iterations", p.solver.max_iterations}, {"levenberg_marquardt", p.solver.levenberg_marquardt},
                   {"initial_lambda", p.solver.initial_lambda}, {"max_inner_iterations", p.solver.max_inner_iterations},
                   {"rotation_epsilon", p.solver.rotation_epsilon},
-                  {"translation_epsilon", p.solver.translation_epsilon}}},
+                  {"translation_epsilon", p.solver.translation_epsilon},
+                  {"degeneracy_ratio", p.solver.degeneracy_ratio}}},
       {"ndt", {{"search", p.ndt.search}, {"outlier_ratio", p.ndt.solver.outlier_ratio},
                {"step_size", p.ndt.solver.step_size}, {"transformation_epsilon", p.ndt.solver.transformation_epsilon},
                {"max_iterations", p.ndt.solver.max_iterations}, {"pcl_convergence", p.ndt.solver.pcl_convergence},
@@ -134,7 +135,7 @@ void update_from_json(OdometryParams& p, const json& j, const std::string& sourc
   if (j.contains("solver")) {
     const json& s = j["solver"];
     reject_unknown(s, {"max_iterations", "levenberg_marquardt", "initial_lambda", "max_inner_iterations",
-                       "rotation_epsilon", "translation_epsilon"},
+                       "rotation_epsilon", "translation_epsilon", "degeneracy_ratio"},
                    source, "solver.");
     read(s, "max_iterations", p.solver.max_iterations, source, "solver.");
     read(s, "levenberg_marquardt", p.solver.levenberg_marquardt, source, "solver.");
@@ -142,6 +143,7 @@ void update_from_json(OdometryParams& p, const json& j, const std::string& sourc
     read(s, "max_inner_iterations", p.solver.max_inner_iterations, source, "solver.");
     read(s, "rotation_epsilon", p.solver.rotation_epsilon, source, "solver.");
     read(s, "translation_epsilon", p.solver.translation_epsilon, source, "solver.");
+    read(s, "degeneracy_ratio", p.solver.degeneracy_ratio, source, "solver.");
   }
   if (j.contains("ndt")) {
     const json& n = j["ndt"];
@@ -222,6 +224,7 @@ void validate(const OdometryParams& p) {
   if (!(p.max_correspondence_distance > 0.0f)) fail("max_correspondence_distance must be > 0");
   if (!(p.huber_delta >= 0.0f)) fail("huber_delta must be >= 0");
   if (p.solver.max_iterations < 1) fail("solver.max_iterations must be >= 1");
+  if (!(p.solver.degeneracy_ratio >= 0.0 && p.solver.degeneracy_ratio < 1.0)) fail("solver.degeneracy_ratio must be in [0, 1)");
   if (p.keyframes.window < 1) fail("keyframes.window must be >= 1");
   if (!(p.health.min_inlier_ratio >= 0.0 && p.health.min_inlier_ratio <= 1.0))
     fail("health.min_inlier_ratio must be in [0, 1]");

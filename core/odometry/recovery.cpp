@@ -40,6 +40,8 @@ Recovery::Recovery(Backend& backend, const OdometryParams& params) : backend_(ba
   coarse_.solver = SolverKind::kGaussNewton;
   coarse_.gauss_newton = params.solver;
   coarse_.gauss_newton.max_iterations = params.recovery.coarse_iterations;
+  // A hypothesis is no pose to hold where the scene says little (solution remapping holds the prediction).
+  coarse_.gauss_newton.degeneracy_ratio = 0.0;
   coarse_.correspondence.factor = FactorKind::kGicp;
   coarse_.correspondence.neighbor_voxels = 1;
 }
@@ -120,7 +122,7 @@ RecoveryOutcome Recovery::run(const FrameStep& step, const BackendTarget& fine_t
   // hypothesis costs the method its whole iteration cap, a right one a few iterations.
   RecoveryOutcome best;
   for (const Candidate& c : candidates) {
-    RegistrationResult fine = step.align(fine_target, cloud, c.T);
+    RegistrationResult fine = step.align_from_hypothesis(fine_target, cloud, c.T);
     ++best.tried;
     if (!fine.T_target_source.matrix().allFinite()) continue;
     const bool accepted = accept(fine);

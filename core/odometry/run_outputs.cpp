@@ -29,7 +29,7 @@ std::string frames_csv_header() {
   for (const char* s : kStageNames) h += std::string(",") + s + "_ms";
   return h + ",iterations,inliers,error,converged,min_eig_rotation,min_eig_translation,keyframe,stop" +
          ",sharp,less_sharp,flat,less_flat,odometry_stop,verdict,verdict_reason" +
-         ",recovery_hypotheses,recovery_ms,recovery_from\n";
+         ",recovery_hypotheses,recovery_ms,recovery_from,remapped_directions\n";
 }
 
 // CSV's quoting (RFC 4180) for a cell that holds a comma or a quote, such as some stop reasons.
@@ -59,7 +59,7 @@ std::string frames_csv_row(const FrameResult& r) {
          (r.health.reason.empty() ? "-" : csv_cell(r.health.reason));
   std::snprintf(buf, sizeof buf, ",%d,%.4f,", r.recovery.hypotheses, r.recovery.ms);
   row += buf + (r.recovery.hypothesis.empty() ? "-" : csv_cell(r.recovery.hypothesis));
-  return row + "\n";
+  return row + "," + std::to_string(g.weak_directions) + "\n";
 }
 
 }  // namespace

@@ -22,6 +22,9 @@ struct RegistrationResult {
   // zero means some rotation or translation is not constrained by the scene (a corridor, a single plane).
   double min_eigenvalue_rotation = 0.0;
   double min_eigenvalue_translation = 0.0;
+  // Directions of H the solver left at the guess (solution remapping, SolverParams::degeneracy_ratio): the most
+  // in any iteration.
+  int weak_directions = 0;
 };
 
 Matrix6d to_matrix(const LinearSystem6& system);

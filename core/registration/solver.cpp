@@ -1,5 +1,7 @@
 #include "core/registration/solver.hpp"
 
+#include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 
 #include "core/registration/ndt_solver.hpp"
@@ -13,6 +15,32 @@ bool small_update(const Vector6d& dx, const SolverParams& p) {
 }
 
 }  // namespace
+
+Vector6d remapped_step(const Matrix6d& H, const Vector6d& b, double degeneracy_ratio, int& weak) {
+  weak = 0;
+  if (degeneracy_ratio > 0.0) {
+    // dx = S y with S = diag(1/L, 1/L, 1/L, 1, 1, 1): y's rotation is in metres of arc at the lever arm L.
+    const double rotation_trace = H.topLeftCorner<3, 3>().trace(), translation_trace = H.bottomRightCorner<3, 3>().trace();
+    if (rotation_trace > 0.0 && translation_trace > 0.0) {
+      const double lever = std::sqrt(rotation_trace / translation_trace);
+      Vector6d s = Vector6d::Ones();
+      s.head<3>().setConstant(1.0 / lever);
+      const Matrix6d Hs = s.asDiagonal() * H * s.asDiagonal();
+      const Eigen::SelfAdjointEigenSolver<Matrix6d> eig(Hs);
+      const double floor = degeneracy_ratio * eig.eigenvalues()(5);
+      for (int k = 0; k < 6; ++k) weak += eig.eigenvalues()(k) < floor;
+      if (weak > 0) {
+        const Vector6d gradient = -(s.asDiagonal() * b);
+        Vector6d y = Vector6d::Zero();
+        for (int k = weak; k < 6; ++k) {
+          y += eig.eigenvectors().col(k) * (eig.eigenvectors().col(k).dot(gradient) / eig.eigenvalues()(k));
+        }
+        return s.asDiagonal() * y;
+      }
+    }
+  }
+  return H.ldlt().solve(-b);
+}
 
 RegistrationResult align(Backend& backend, const BackendTarget& target, const BackendCloud& source,
                          const Eigen::Isometry3d& initial_guess, const RegistrationParams& params) {
@@ -42,7 +70,9 @@ RegistrationResult align_gauss_newton(Backend& backend, const BackendTarget& tar
     result.iterations = iteration + 1;
 
     if (!solver.levenberg_marquardt) {
-      const Vector6d dx = H.ldlt().solve(-b);
+      int weak = 0;
+      const Vector6d dx = remapped_step(H, b, solver.degeneracy_ratio, weak);
+      result.weak_directions = std::max(result.weak_directions, weak);
       if (!dx.allFinite()) {
         result.stop = "singular system";
         break;
@@ -64,7 +94,9 @@ RegistrationResult align_gauss_newton(Backend& backend, const BackendTarget& tar
     bool accepted = false;
     bool converged = false;  // the first proposal is below the thresholds
     for (int inner = 0; inner < solver.max_inner_iterations; ++inner) {
-      const Vector6d dx = (H + lambda * Matrix6d::Identity()).ldlt().solve(-b);
+      int weak = 0;
+      const Vector6d dx = remapped_step(H + lambda * Matrix6d::Identity(), b, solver.degeneracy_ratio, weak);
+      result.weak_directions = std::max(result.weak_directions, weak);
       if (!dx.allFinite()) break;
       converged = inner == 0 && small_update(dx, solver);
       const Eigen::Isometry3d candidate = orthonormalized(T * se3_exp(dx));

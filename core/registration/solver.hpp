@@ -15,7 +15,19 @@ struct SolverParams {
   int max_inner_iterations = 10;    // LM retries with more damping before giving up on an iteration
   double rotation_epsilon = 5e-4;     // rad: converged when the update's rotation is smaller...
   double translation_epsilon = 5e-4;  // m: ...and its translation too
+  // Solution remapping (Zhang, Kaess and Singh, ICRA 2016): a direction of H whose eigenvalue is below this share
+  // of the largest gets no update, so the guess (the prediction) holds along a corridor instead of sliding on
+  // noise. H is scaled first so that its rotation and translation blocks have equal traces (radians times the
+  // scene's lever arm), which makes the share free of units and scene size. 0: off (plain Gauss-Newton).
+  // Measured at the solution: 0.04-0.33 for the smallest direction on real HDL-32E and HDL-64E pairs and on the
+  // simulator's open, canyon and viaduct drives; 0.0013-0.0025 along a corridor (the next direction: 0.010-0.022).
+  // Below every non-degenerate scene by 8x, the solve is plain Gauss-Newton there, bit for bit.
+  double degeneracy_ratio = 0.005;
 };
+
+// The Gauss-Newton step -H^-1 b, restricted to H's well-constrained directions when `degeneracy_ratio` > 0 and
+// some direction falls below it; `weak` is set to the number of directions left out.
+Vector6d remapped_step(const Matrix6d& H, const Vector6d& b, double degeneracy_ratio, int& weak);
 
 // How a method finds its pose: Gauss-Newton (or LM) on SE(3) over squared residuals, or Newton's method with
 // the More-Thuente line search on NDT's score (core/registration/ndt_solver.hpp).

@@ -48,7 +48,8 @@ TEST(Recovery, FindsATurnFarOutsideGicpsBasin) {
   FrameOutcome target = step.run(test::scan_scene(scene, T_world_target), nullptr, Eigen::Isometry3d::Identity());
   FrameOutcome source = step.run(test::scan_scene(scene, T_world_target * truth), nullptr, Eigen::Isometry3d::Identity());
   const auto fine_target = step.target(*target.cloud);
-  const Eigen::Isometry3d best = step.align(*fine_target, *source.cloud, truth).T_target_source;
+  // The method's own minimum near the truth (no remapping: the truth is no prediction to hold).
+  const Eigen::Isometry3d best = step.align_from_hypothesis(*fine_target, *source.cloud, truth).T_target_source;
   const auto off = [&](const RegistrationResult& r, double meters, double deg) {
     const Eigen::Isometry3d e = best.inverse() * r.T_target_source;
     return translation_norm(e) > meters || rotation_angle(e) * 180.0 / M_PI > deg;
