@@ -14,32 +14,43 @@ bool small_update(const Vector6d& dx, const SolverParams& p) {
   return dx.head<3>().norm() < p.rotation_epsilon && dx.tail<3>().norm() < p.translation_epsilon;
 }
 
+// H scaled so that its rotation and translation blocks have equal traces, x = S y with S = diag(1/L, 1/L, 1/L,
+// 1, 1, 1): y's rotation is in metres of arc at the lever arm L. Its eigenvalues ascend; the first `weak` are below
+// the ratio of the largest.
+struct ScaledEigen {
+  Vector6d s = Vector6d::Ones();
+  Eigen::SelfAdjointEigenSolver<Matrix6d> eig;
+  int weak = 0;
+};
+
+bool scaled_eigen(const Matrix6d& H, double degeneracy_ratio, ScaledEigen& out) {
+  const double rotation_trace = H.topLeftCorner<3, 3>().trace(), translation_trace = H.bottomRightCorner<3, 3>().trace();
+  if (!(degeneracy_ratio > 0.0 && rotation_trace > 0.0 && translation_trace > 0.0)) return false;
+  out.s.head<3>().setConstant(1.0 / std::sqrt(rotation_trace / translation_trace));
+  out.eig.compute(out.s.asDiagonal() * H * out.s.asDiagonal());
+  const double floor = degeneracy_ratio * out.eig.eigenvalues()(5);
+  out.weak = 0;
+  for (int k = 0; k < 6; ++k) out.weak += out.eig.eigenvalues()(k) < floor;
+  return out.weak > 0;
+}
+
+// Gauss-Newton or LM from `T`, every step remapped when solver.degeneracy_ratio > 0.
+RegistrationResult solve(Backend& backend, const BackendTarget& target, const BackendCloud& source,
+                         Eigen::Isometry3d T, const CorrespondenceParams& correspondence, const SolverParams& solver);
+
 }  // namespace
 
 Vector6d remapped_step(const Matrix6d& H, const Vector6d& b, double degeneracy_ratio, int& weak) {
+  ScaledEigen e;
   weak = 0;
-  if (degeneracy_ratio > 0.0) {
-    // dx = S y with S = diag(1/L, 1/L, 1/L, 1, 1, 1): y's rotation is in metres of arc at the lever arm L.
-    const double rotation_trace = H.topLeftCorner<3, 3>().trace(), translation_trace = H.bottomRightCorner<3, 3>().trace();
-    if (rotation_trace > 0.0 && translation_trace > 0.0) {
-      const double lever = std::sqrt(rotation_trace / translation_trace);
-      Vector6d s = Vector6d::Ones();
-      s.head<3>().setConstant(1.0 / lever);
-      const Matrix6d Hs = s.asDiagonal() * H * s.asDiagonal();
-      const Eigen::SelfAdjointEigenSolver<Matrix6d> eig(Hs);
-      const double floor = degeneracy_ratio * eig.eigenvalues()(5);
-      for (int k = 0; k < 6; ++k) weak += eig.eigenvalues()(k) < floor;
-      if (weak > 0) {
-        const Vector6d gradient = -(s.asDiagonal() * b);
-        Vector6d y = Vector6d::Zero();
-        for (int k = weak; k < 6; ++k) {
-          y += eig.eigenvectors().col(k) * (eig.eigenvectors().col(k).dot(gradient) / eig.eigenvalues()(k));
-        }
-        return s.asDiagonal() * y;
-      }
-    }
+  if (!scaled_eigen(H, degeneracy_ratio, e)) return H.ldlt().solve(-b);
+  weak = e.weak;
+  const Vector6d gradient = -(e.s.asDiagonal() * b);
+  Vector6d y = Vector6d::Zero();
+  for (int k = weak; k < 6; ++k) {
+    y += e.eig.eigenvectors().col(k) * (e.eig.eigenvectors().col(k).dot(gradient) / e.eig.eigenvalues()(k));
   }
-  return H.ldlt().solve(-b);
+  return e.s.asDiagonal() * y;
 }
 
 RegistrationResult align(Backend& backend, const BackendTarget& target, const BackendCloud& source,
@@ -53,8 +64,28 @@ RegistrationResult align(Backend& backend, const BackendTarget& target, const Ba
 RegistrationResult align_gauss_newton(Backend& backend, const BackendTarget& target, const BackendCloud& source,
                                       const Eigen::Isometry3d& initial_guess, const CorrespondenceParams& correspondence,
                                       const SolverParams& solver) {
+  // Which directions the scene leaves free is judged at the solution: far from it (a prediction a metre off) the
+  // correspondences are few and wrong, and a street can look like a corridor. A scene weak at the solution is
+  // solved again from the guess with the free solution's weak components taken out, every step remapped.
+  SolverParams plain = solver;
+  plain.degeneracy_ratio = 0.0;
+  const RegistrationResult free = solve(backend, target, source, initial_guess, correspondence, plain);
+  ScaledEigen e;
+  if (!free.T_target_source.matrix().allFinite() || !scaled_eigen(free.H, solver.degeneracy_ratio, e)) return free;
+  Vector6d y = e.s.cwiseInverse().asDiagonal() * se3_log(initial_guess.inverse() * free.T_target_source);
+  for (int k = 0; k < e.weak; ++k) y -= e.eig.eigenvectors().col(k) * e.eig.eigenvectors().col(k).dot(y);
+  const Eigen::Isometry3d held = orthonormalized(initial_guess * se3_exp(e.s.asDiagonal() * y));
+  RegistrationResult out = solve(backend, target, source, held, correspondence, solver);
+  out.iterations += free.iterations;
+  out.weak_directions = std::max(out.weak_directions, e.weak);
+  return out;
+}
+
+namespace {
+
+RegistrationResult solve(Backend& backend, const BackendTarget& target, const BackendCloud& source,
+                         Eigen::Isometry3d T, const CorrespondenceParams& correspondence, const SolverParams& solver) {
   RegistrationResult result;
-  Eigen::Isometry3d T = initial_guess;
   LinearSystem6 system = backend.linearize(target, source, to_rigidf(T), correspondence);
   double lambda = solver.initial_lambda;
 
@@ -124,5 +155,7 @@ RegistrationResult align_gauss_newton(Backend& backend, const BackendTarget& tar
   set_system(result, system);
   return result;
 }
+
+}  // namespace
 
 }  // namespace canyon

@@ -18,7 +18,8 @@ struct SolverParams {
   // Solution remapping (Zhang, Kaess and Singh, ICRA 2016): a direction of H whose eigenvalue is below this share
   // of the largest gets no update, so the guess (the prediction) holds along a corridor instead of sliding on
   // noise. H is scaled first so that its rotation and translation blocks have equal traces (radians times the
-  // scene's lever arm), which makes the share free of units and scene size. 0: off (plain Gauss-Newton).
+  // scene's lever arm), which makes the share free of units and scene size. The directions are judged on H at
+  // the plain solution (see align_gauss_newton); 0: off (plain Gauss-Newton).
   // Measured at the solution: 0.04-0.33 for the smallest direction on real HDL-32E and HDL-64E pairs and on the
   // simulator's open, canyon and viaduct drives; 0.0013-0.0025 along a corridor (the next direction: 0.010-0.022).
   // Below every non-degenerate scene by 8x, the solve is plain Gauss-Newton there, bit for bit.
@@ -53,7 +54,8 @@ struct RegistrationParams {
 RegistrationResult align(Backend& backend, const BackendTarget& target, const BackendCloud& source,
                          const Eigen::Isometry3d& initial_guess, const RegistrationParams& params);
 
-// Gauss-Newton or LM on SE(3), T <- T exp(dx).
+// Gauss-Newton or LM on SE(3), T <- T exp(dx). With SolverParams::degeneracy_ratio > 0 and a direction weak at
+// the solution, solved again from the guess less the solution's weak components, each step remapped.
 RegistrationResult align_gauss_newton(Backend& backend, const BackendTarget& target, const BackendCloud& source,
                                       const Eigen::Isometry3d& initial_guess, const CorrespondenceParams& correspondence,
                                       const SolverParams& solver);
