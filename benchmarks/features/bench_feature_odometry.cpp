@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "benchmarks/registration/data_root.hpp"
-#include "benchmarks/registration/steady_heap.hpp"
+#include "tools/canyon/steady_heap.hpp"
 #include "core/eval/statistics.hpp"
 #include "core/io/scan_io.hpp"
 #include "core/io/sequence.hpp"
@@ -80,7 +80,7 @@ StageSamples run_sequence(const std::string& method, const Sequence& seq) {
 
 int main(int argc, char** argv) {
   using namespace canyon;
-  bench::keep_freed_memory();  // as bench_kitti and bench_pcl: a frame's time must not depend on heap history
+  keep_freed_memory();  // as bench_kitti and bench_pcl: a frame's time must not depend on heap history
   try {
     std::printf("# feature-wise stages, cpu backend, %d threads (ms per frame)\n\n", kThreads);
     std::printf("| data | method | stage | mean | median | p99 | max |\n|---|---|---|---:|---:|---:|---:|\n");

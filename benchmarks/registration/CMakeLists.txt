@@ -10,8 +10,11 @@ find_package(CLI11 REQUIRED)
 if(TARGET canyon_test_support)
   add_executable(bench_basin bench_basin.cpp)
   target_link_libraries(bench_basin PRIVATE canyon canyon_test_support CLI11::CLI11)
+  # Time per frame and per point from 10k to 1M raw points a scan.
+  add_executable(bench_cost_vs_size bench_cost_vs_size.cpp frame_step.cpp)
+  target_link_libraries(bench_cost_vs_size PRIVATE canyon canyon_test_support CLI11::CLI11)
 else()
-  message(STATUS "canyon bench: bench_basin skipped (it needs the tests' synthetic scene: CANYON_BUILD_TESTS=ON)")
+  message(STATUS "canyon bench: bench_basin and bench_cost_vs_size skipped (they need the tests' synthetic scene: CANYON_BUILD_TESTS=ON)")
 endif()
 
 # pcl::GeneralizedIterativeClosestPoint and pcl::NormalDistributionsTransform beside canyon's G-ICP and NDT. PCL stays in this target alone. Its one PCL

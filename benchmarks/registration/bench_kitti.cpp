@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "benchmarks/registration/data_root.hpp"
-#include "benchmarks/registration/steady_heap.hpp"
+#include "tools/canyon/steady_heap.hpp"
 #include "benchmarks/registration/timing_summary.hpp"
 #include "core/io/sequence.hpp"
 #include "core/odometry/run_sequence.hpp"
@@ -119,7 +119,7 @@ int run(int argc, char** argv) {
 }  // namespace canyon::bench
 
 int main(int argc, char** argv) {
-  canyon::bench::keep_freed_memory();
+  canyon::keep_freed_memory();
   try {
     return canyon::bench::run(argc, argv);
   } catch (const std::exception& e) {

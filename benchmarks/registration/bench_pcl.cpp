@@ -20,7 +20,7 @@
 #include "benchmarks/registration/frame_step.hpp"
 #include "benchmarks/registration/pcl_gicp_step.hpp"
 #include "benchmarks/registration/pcl_ndt_step.hpp"
-#include "benchmarks/registration/steady_heap.hpp"
+#include "tools/canyon/steady_heap.hpp"
 #include "benchmarks/registration/timing_summary.hpp"
 #include "core/io/scan_io.hpp"
 #include "core/io/sequence.hpp"
@@ -228,7 +228,7 @@ int run(int argc, char** argv) {
 }  // namespace canyon::bench
 
 int main(int argc, char** argv) {
-  canyon::bench::keep_freed_memory();
+  canyon::keep_freed_memory();
   try {
     return canyon::bench::run(argc, argv);
   } catch (const std::exception& e) {

@@ -3,8 +3,10 @@
 #include <map>
 
 #include "tools/canyon/commands.hpp"
+#include "tools/canyon/steady_heap.hpp"
 
 int main(int argc, char** argv) {
+  canyon::keep_freed_memory();
   CLI::App app{"canyon: LiDAR registration and odometry on the CPU (OpenMP) or an NVIDIA GPU (CUDA)"};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("canyon ") + CANYON_VERSION);
