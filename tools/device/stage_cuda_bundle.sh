@@ -11,7 +11,7 @@ bundle="$repo/device"
 
 rm -rf "$bundle"
 mkdir -p "$bundle/bin" "$bundle/lib" "$bundle/data/small_gicp_pair" "$bundle/data/kitti_hdl64_seq8"
-binaries=(tests/cuda/test_cuda_host tests/cuda/test_cuda_backend benchmarks/cuda/bench_cuda)
+binaries=(tests/cuda/test_cuda_host tests/cuda/test_cuda_backend benchmarks/cuda/bench_cuda benchmarks/soak/bench_soak)
 for extra in tests/registration/test_real_pair tests/registration/test_synthetic_registration \
   tests/odometry/test_kitti_consistency; do
   [[ -x "$build/$extra" ]] && binaries+=("$extra")
