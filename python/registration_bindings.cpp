@@ -106,6 +106,8 @@ void bind_registration(py::module_& m) {
       .def_readonly("stop", &RegistrationResult::stop)
       .def_readonly("min_eigenvalue_rotation", &RegistrationResult::min_eigenvalue_rotation)
       .def_readonly("min_eigenvalue_translation", &RegistrationResult::min_eigenvalue_translation)
+      .def_readonly("remapped_directions", &RegistrationResult::remapped_directions,
+                    "directions of H the solver left at the guess (solution remapping)")
       .def("__repr__", [](const RegistrationResult& r) {
         return "RegistrationResult(converged=" + std::string(r.converged ? "True" : "False") +
                ", iterations=" + std::to_string(r.iterations) + ", inliers=" + std::to_string(r.inliers) + ")";

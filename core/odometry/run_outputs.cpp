@@ -59,7 +59,7 @@ std::string frames_csv_row(const FrameResult& r) {
          (r.health.reason.empty() ? "-" : csv_cell(r.health.reason));
   std::snprintf(buf, sizeof buf, ",%d,%.4f,", r.recovery.hypotheses, r.recovery.ms);
   row += buf + (r.recovery.hypothesis.empty() ? "-" : csv_cell(r.recovery.hypothesis));
-  return row + "," + std::to_string(g.weak_directions) + "\n";
+  return row + "," + std::to_string(g.remapped_directions) + "\n";
 }
 
 }  // namespace

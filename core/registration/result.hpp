@@ -24,7 +24,7 @@ struct RegistrationResult {
   double min_eigenvalue_translation = 0.0;
   // Directions of H the solver left at the guess (solution remapping, SolverParams::degeneracy_ratio): the most
   // in any iteration.
-  int weak_directions = 0;
+  int remapped_directions = 0;
 };
 
 Matrix6d to_matrix(const LinearSystem6& system);

@@ -77,7 +77,7 @@ RegistrationResult align_gauss_newton(Backend& backend, const BackendTarget& tar
   const Eigen::Isometry3d held = orthonormalized(initial_guess * se3_exp(e.s.asDiagonal() * y));
   RegistrationResult out = solve(backend, target, source, held, correspondence, solver);
   out.iterations += free.iterations;
-  out.weak_directions = std::max(out.weak_directions, e.weak);
+  out.remapped_directions = std::max(out.remapped_directions, e.weak);
   return out;
 }
 
@@ -103,7 +103,7 @@ RegistrationResult solve(Backend& backend, const BackendTarget& target, const Ba
     if (!solver.levenberg_marquardt) {
       int weak = 0;
       const Vector6d dx = remapped_step(H, b, solver.degeneracy_ratio, weak);
-      result.weak_directions = std::max(result.weak_directions, weak);
+      result.remapped_directions = std::max(result.remapped_directions, weak);
       if (!dx.allFinite()) {
         result.stop = "singular system";
         break;
@@ -127,7 +127,7 @@ RegistrationResult solve(Backend& backend, const BackendTarget& target, const Ba
     for (int inner = 0; inner < solver.max_inner_iterations; ++inner) {
       int weak = 0;
       const Vector6d dx = remapped_step(H + lambda * Matrix6d::Identity(), b, solver.degeneracy_ratio, weak);
-      result.weak_directions = std::max(result.weak_directions, weak);
+      result.remapped_directions = std::max(result.remapped_directions, weak);
       if (!dx.allFinite()) break;
       converged = inner == 0 && small_update(dx, solver);
       const Eigen::Isometry3d candidate = orthonormalized(T * se3_exp(dx));

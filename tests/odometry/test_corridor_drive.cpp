@@ -48,7 +48,7 @@ Drive drive(double degeneracy_ratio) {
     sweep.seed = uint32_t(k + 1);
     const FrameResult r = odometry.add_frame(test::scan_scene(scene, T, sweep), 0.1 * k);
     d.degenerate += r.health.verdict == FrameVerdict::kDegenerate;
-    d.remapped += r.registration.weak_directions > 0;
+    d.remapped += r.registration.remapped_directions > 0;
     d.end_x = r.T_world_frame.translation().x();
   }
   return d;

@@ -106,10 +106,10 @@ TEST(SolutionRemapping, TheGuessHoldsAlongACorridorAndTheRestIsSolved) {
     const CorridorRun on = register_in_corridor(method, SolverParams{}.degeneracy_ratio);
     std::printf("[%s] remapping off: moved %.3f m along the corridor from the guess, %d weak; on: %.4f m, %d weak; "
                 "sideways %.4f m, yaw error %.4f deg\n",
-                method.c_str(), off.along_from_guess, off.result.weak_directions, on.along_from_guess,
-                on.result.weak_directions, on.result.T_target_source.translation().y() - 0.05, on.error.rotation_deg);
-    EXPECT_EQ(off.result.weak_directions, 0) << method;
-    EXPECT_GE(on.result.weak_directions, 1) << method;
+                method.c_str(), off.along_from_guess, off.result.remapped_directions, on.along_from_guess,
+                on.result.remapped_directions, on.result.T_target_source.translation().y() - 0.05, on.error.rotation_deg);
+    EXPECT_EQ(off.result.remapped_directions, 0) << method;
+    EXPECT_GE(on.result.remapped_directions, 1) << method;
     EXPECT_TRUE(on.result.converged) << method;
     EXPECT_LT(std::abs(on.along_from_guess), 0.01) << method;
     // Sideways, height and the turn come out as with a constrained scene.

@@ -63,6 +63,7 @@ int run(const RegisterOptions& o) {
     j["error"] = r.error;
     j["min_eigenvalue_rotation"] = r.min_eigenvalue_rotation;
     j["min_eigenvalue_translation"] = r.min_eigenvalue_translation;
+    j["remapped_directions"] = r.remapped_directions;
     std::printf("%s\n", j.dump(2).c_str());
     return 0;
   }
@@ -74,6 +75,10 @@ int run(const RegisterOptions& o) {
               rotation_angle(r.T_target_source) * 180.0 / M_PI);
   std::printf("degeneracy: smallest eigenvalue of H, rotation block %.4g, translation block %.4g\n",
               r.min_eigenvalue_rotation, r.min_eigenvalue_translation);
+  if (r.remapped_directions > 0) {
+    std::printf("%d direction(s) of H too weak to solve: held at the initial guess (solver.degeneracy_ratio)\n",
+                r.remapped_directions);
+  }
   return 0;
 }
 
