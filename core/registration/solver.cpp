@@ -36,54 +36,6 @@ bool scaled_eigen(const Matrix6d& H, double degeneracy_ratio, ScaledEigen& out) 
 
 // Gauss-Newton or LM from `T`, every step remapped when solver.degeneracy_ratio > 0.
 RegistrationResult solve(Backend& backend, const BackendTarget& target, const BackendCloud& source,
-                         Eigen::Isometry3d T, const CorrespondenceParams& correspondence, const SolverParams& solver);
-
-}  // namespace
-
-Vector6d remapped_step(const Matrix6d& H, const Vector6d& b, double degeneracy_ratio, int& weak) {
-  ScaledEigen e;
-  weak = 0;
-  if (!scaled_eigen(H, degeneracy_ratio, e)) return H.ldlt().solve(-b);
-  weak = e.weak;
-  const Vector6d gradient = -(e.s.asDiagonal() * b);
-  Vector6d y = Vector6d::Zero();
-  for (int k = weak; k < 6; ++k) {
-    y += e.eig.eigenvectors().col(k) * (e.eig.eigenvectors().col(k).dot(gradient) / e.eig.eigenvalues()(k));
-  }
-  return e.s.asDiagonal() * y;
-}
-
-RegistrationResult align(Backend& backend, const BackendTarget& target, const BackendCloud& source,
-                         const Eigen::Isometry3d& initial_guess, const RegistrationParams& params) {
-  if (params.solver == SolverKind::kNdtNewton) {
-    return align_ndt(backend, target, source, initial_guess, params.correspondence, params.ndt);
-  }
-  return align_gauss_newton(backend, target, source, initial_guess, params.correspondence, params.gauss_newton);
-}
-
-RegistrationResult align_gauss_newton(Backend& backend, const BackendTarget& target, const BackendCloud& source,
-                                      const Eigen::Isometry3d& initial_guess, const CorrespondenceParams& correspondence,
-                                      const SolverParams& solver) {
-  // Which directions the scene leaves free is judged at the solution: far from it (a prediction a metre off) the
-  // correspondences are few and wrong, and a street can look like a corridor. A scene weak at the solution is
-  // solved again from the guess with the free solution's weak components taken out, every step remapped.
-  SolverParams plain = solver;
-  plain.degeneracy_ratio = 0.0;
-  const RegistrationResult free = solve(backend, target, source, initial_guess, correspondence, plain);
-  ScaledEigen e;
-  if (!free.T_target_source.matrix().allFinite() || !scaled_eigen(free.H, solver.degeneracy_ratio, e)) return free;
-  Vector6d y = e.s.cwiseInverse().asDiagonal() * se3_log(initial_guess.inverse() * free.T_target_source);
-  for (int k = 0; k < e.weak; ++k) y -= e.eig.eigenvectors().col(k) * e.eig.eigenvectors().col(k).dot(y);
-  const Eigen::Isometry3d held = orthonormalized(initial_guess * se3_exp(e.s.asDiagonal() * y));
-  RegistrationResult out = solve(backend, target, source, held, correspondence, solver);
-  out.iterations += free.iterations;
-  out.remapped_directions = std::max(out.remapped_directions, e.weak);
-  return out;
-}
-
-namespace {
-
-RegistrationResult solve(Backend& backend, const BackendTarget& target, const BackendCloud& source,
                          Eigen::Isometry3d T, const CorrespondenceParams& correspondence, const SolverParams& solver) {
   RegistrationResult result;
   LinearSystem6 system = backend.linearize(target, source, to_rigidf(T), correspondence);
@@ -157,5 +109,46 @@ RegistrationResult solve(Backend& backend, const BackendTarget& target, const Ba
 }
 
 }  // namespace
+
+Vector6d remapped_step(const Matrix6d& H, const Vector6d& b, double degeneracy_ratio, int& weak) {
+  ScaledEigen e;
+  weak = 0;
+  if (!scaled_eigen(H, degeneracy_ratio, e)) return H.ldlt().solve(-b);
+  weak = e.weak;
+  const Vector6d gradient = -(e.s.asDiagonal() * b);
+  Vector6d y = Vector6d::Zero();
+  for (int k = weak; k < 6; ++k) {
+    y += e.eig.eigenvectors().col(k) * (e.eig.eigenvectors().col(k).dot(gradient) / e.eig.eigenvalues()(k));
+  }
+  return e.s.asDiagonal() * y;
+}
+
+RegistrationResult align(Backend& backend, const BackendTarget& target, const BackendCloud& source,
+                         const Eigen::Isometry3d& initial_guess, const RegistrationParams& params) {
+  if (params.solver == SolverKind::kNdtNewton) {
+    return align_ndt(backend, target, source, initial_guess, params.correspondence, params.ndt);
+  }
+  return align_gauss_newton(backend, target, source, initial_guess, params.correspondence, params.gauss_newton);
+}
+
+RegistrationResult align_gauss_newton(Backend& backend, const BackendTarget& target, const BackendCloud& source,
+                                      const Eigen::Isometry3d& initial_guess, const CorrespondenceParams& correspondence,
+                                      const SolverParams& solver) {
+  // Which directions the scene leaves free is judged at the solution: far from it (a prediction a metre off) the
+  // correspondences are few and wrong, and a street can look like a corridor. A scene weak at the solution is
+  // solved again from the guess with the free solution's weak components taken out, every step remapped.
+  SolverParams plain = solver;
+  plain.degeneracy_ratio = 0.0;
+  const RegistrationResult free = solve(backend, target, source, initial_guess, correspondence, plain);
+  ScaledEigen e;
+  if (!free.T_target_source.matrix().allFinite() || !scaled_eigen(free.H, solver.degeneracy_ratio, e)) return free;
+  Vector6d y = e.s.cwiseInverse().asDiagonal() * se3_log(initial_guess.inverse() * free.T_target_source);
+  for (int k = 0; k < e.weak; ++k) y -= e.eig.eigenvectors().col(k) * e.eig.eigenvectors().col(k).dot(y);
+  const Eigen::Isometry3d held = orthonormalized(initial_guess * se3_exp(e.s.asDiagonal() * y));
+  RegistrationResult out = solve(backend, target, source, held, correspondence, solver);
+  out.iterations += free.iterations;
+  out.remapped_directions = std::max(out.remapped_directions, e.weak);
+  return out;
+}
 
 }  // namespace canyon
