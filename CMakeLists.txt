@@ -16,14 +16,20 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
 endif()
 
-# x86-64-v3 (AVX2, BMI2, F16C) is on every machine canyon targets here (the 2-core CI kind and the GPU
-# hosts); set CANYON_X86_ISA to "" for an older CPU. Fused multiply-adds stay off where parity needs it.
-set(CANYON_X86_ISA "x86-64-v3" CACHE STRING "-march level for host code (empty: compiler default)")
-# The flag is part of canyon_core's interface: Eigen's fixed-size types change alignment with AVX, so code
-# that links canyon (host code under nvcc included) must be compiled for the same ISA.
+# The default build runs on any x86-64 CPU. CANYON_NATIVE=ON tunes it for the build host (-march=native), or
+# CANYON_X86_ISA names a level (x86-64-v3: AVX2, BMI2, FMA), for 5-10% a frame (benchmarks/RESULTS.md). The flag
+# is a directory option of canyon's own targets, never part of what a dependant inherits through find_package.
+# Fused multiply-adds stay off where parity needs it.
+option(CANYON_NATIVE "Tune host code for the build machine (-march=native)" OFF)
+set(CANYON_X86_ISA "" CACHE STRING "-march level for host code, e.g. x86-64-v3 (empty: the compiler's default)")
 set(CANYON_ISA_FLAGS "")
-if(CANYON_X86_ISA AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+if(CANYON_NATIVE)
+  set(CANYON_ISA_FLAGS -march=native)
+elseif(CANYON_X86_ISA AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   set(CANYON_ISA_FLAGS -march=${CANYON_X86_ISA})
+endif()
+if(CANYON_ISA_FLAGS)
+  add_compile_options($<$<COMPILE_LANGUAGE:CXX>:${CANYON_ISA_FLAGS}> $<$<COMPILE_LANGUAGE:CUDA>:-Xcompiler=${CANYON_ISA_FLAGS}>)
 endif()
 
 include(GNUInstallDirs)

@@ -16,10 +16,11 @@ target_compile_definitions(canyon_core PUBLIC CANYON_VERSION="${PROJECT_VERSION}
 # On version.cpp alone: the revision changes with every commit, and on the whole library it rebuilt all of it.
 set_source_files_properties(version.cpp PROPERTIES COMPILE_DEFINITIONS CANYON_GIT_REVISION="${CANYON_GIT_REVISION}")
 set_target_properties(canyon_core PROPERTIES OUTPUT_NAME canyon_core)
-if(CANYON_ISA_FLAGS)
-  target_compile_options(canyon_core PUBLIC $<$<COMPILE_LANGUAGE:CXX>:${CANYON_ISA_FLAGS}>
-                                            $<$<COMPILE_LANGUAGE:CUDA>:-Xcompiler=${CANYON_ISA_FLAGS}>)
-endif()
+# Eigen aligns to the widest vector the compiler may use (32 bytes with AVX): fixed-size members would take
+# another layout in a dependant built for another ISA (RegistrationResult's H and pose, among others), and heap
+# blocks would come from Eigen's own aligned allocator on one side and be freed by free() on the other. 16 bytes,
+# which malloc already gives on every 64-bit glibc, keep both sides the same for every ISA.
+target_compile_definitions(canyon_core PUBLIC EIGEN_MAX_ALIGN_BYTES=16 EIGEN_MALLOC_ALREADY_ALIGNED=1)
 
 # Each concern adds its own sources.
 add_subdirectory(registration)
