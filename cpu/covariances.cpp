@@ -18,8 +18,11 @@ void estimate_covariances(PointCloud& cloud, const KdTree& tree, const Covarianc
   const int64_t n = int64_t(cloud.size());
 #pragma omp parallel num_threads(threads)
   {
-    std::vector<uint32_t> idx(k);
-    std::vector<float> dist(k);
+    // Each OpenMP thread keeps its neighbour lists from call to call.
+    thread_local std::vector<uint32_t> idx;
+    thread_local std::vector<float> dist;
+    idx.resize(k);
+    dist.resize(k);
 #pragma omp for schedule(static)
     for (int64_t i = 0; i < n; ++i) {
       const Vec3f q = cloud.points[i];

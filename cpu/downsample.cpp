@@ -18,17 +18,25 @@ PointCloud downsample(const PointCloud& cloud, const DownsampleParams& params, i
     return out;
   }
   const float inv = 1.0f / params.leaf;
-  std::vector<uint64_t> keys(n);
+  // The calling thread's, through a local reference: in the parallel loop, the thread_local's own name would
+  // mean each worker's copy.
+  thread_local VoxelScratch kept;
+  VoxelScratch& s = kept;
+  std::vector<uint64_t>& keys = s.keys;
+  VoxelGrouping& g = s.grouping;
+  std::vector<Vec3d>& sums = s.sums;
+  std::vector<uint32_t>& counts = s.counts;
+  keys.resize(n);
 #pragma omp parallel for num_threads(threads) schedule(static)
   for (int64_t i = 0; i < n; ++i) {
     const Vec3f p = cloud.points[i];
     const float r2 = squared_norm(p);
     keys[i] = (r2 > min_sq && r2 <= max_sq) ? voxel_key(p, inv) : kInvalidVoxelKey;
   }
-  const VoxelGrouping g = group_by_voxel(keys);
+  group_by_voxel(s);
   // Sums in point order, whatever the thread count.
-  std::vector<Vec3d> sums(g.keys.size(), Vec3d{0, 0, 0});
-  std::vector<uint32_t> counts(g.keys.size(), 0);
+  sums.assign(g.keys.size(), Vec3d{0, 0, 0});
+  counts.assign(g.keys.size(), 0);
   for (int64_t i = 0; i < n; ++i) {
     const uint32_t v = g.voxel_of[i];
     if (v == kNoVoxel) continue;

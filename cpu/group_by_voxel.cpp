@@ -1,19 +1,19 @@
 #include "cpu/group_by_voxel.hpp"
 
 #include <algorithm>
-#include <tsl/robin_map.h>
-
-#include "core/math/voxel_key.hpp"
-#include "cpu/voxel_map.hpp"
 
 namespace canyon::cpu {
 
-VoxelGrouping group_by_voxel(const std::vector<uint64_t>& point_keys) {
-  VoxelGrouping g;
-  g.voxel_of.resize(point_keys.size());
-  tsl::robin_map<uint64_t, uint32_t, VoxelKeyHash> slot_of;
+void group_by_voxel(VoxelScratch& s) {
+  const std::vector<uint64_t>& point_keys = s.keys;
+  VoxelGrouping& g = s.grouping;
+  auto& slot_of = s.slot_of;
+  auto& slots = s.slots;
+  auto& rank = s.rank;
+  slot_of.clear();
   slot_of.reserve(point_keys.size() / 4);
-  std::vector<std::pair<uint64_t, uint32_t>> slots;  // (key, slot) in order of first appearance
+  slots.clear();
+  g.voxel_of.resize(point_keys.size());
   for (std::size_t i = 0; i < point_keys.size(); ++i) {
     const uint64_t key = point_keys[i];
     if (key == kInvalidVoxelKey) {
@@ -25,7 +25,7 @@ VoxelGrouping group_by_voxel(const std::vector<uint64_t>& point_keys) {
     g.voxel_of[i] = it->second;
   }
   std::sort(slots.begin(), slots.end());
-  std::vector<uint32_t> rank(slots.size());
+  rank.resize(slots.size());
   g.keys.resize(slots.size());
   for (uint32_t r = 0; r < slots.size(); ++r) {
     g.keys[r] = slots[r].first;
@@ -34,7 +34,6 @@ VoxelGrouping group_by_voxel(const std::vector<uint64_t>& point_keys) {
   for (auto& v : g.voxel_of) {
     if (v != kNoVoxel) v = rank[v];
   }
-  return g;
 }
 
 }  // namespace canyon::cpu

@@ -6,14 +6,23 @@
 namespace canyon::cpu {
 namespace {
 
+VoxelScratch& voxel_map_scratch() {
+  thread_local VoxelScratch scratch;
+  return scratch;
+}
+
 // Groups the points by voxel: fills the map's keys and counts and sizes its means and covariances. Callers
-// then sum each voxel's points in point order, the order the CUDA backend's sorted runs sum them in.
-VoxelGrouping group_points(const PointCloud& cloud, float resolution, int threads, GaussianVoxelMap& map) {
+// then sum each voxel's points in point order, the order the CUDA backend's sorted runs sum them in, into
+// s.sums and s.moments (zeroed here).
+const VoxelGrouping& group_points(const PointCloud& cloud, float resolution, int threads, GaussianVoxelMap& map,
+                                  VoxelScratch& s) {
   const float inv = 1.0f / resolution;
-  std::vector<uint64_t> keys(cloud.size());
+  std::vector<uint64_t>& keys = s.keys;
+  VoxelGrouping& g = s.grouping;
+  keys.resize(cloud.size());
 #pragma omp parallel for num_threads(threads) schedule(static)
   for (int64_t i = 0; i < int64_t(cloud.size()); ++i) keys[i] = voxel_key(cloud.points[i], inv);
-  VoxelGrouping g = group_by_voxel(keys);
+  group_by_voxel(s);
   map.resolution = resolution;
   map.keys = g.keys;
   map.counts.assign(g.keys.size(), 0);
@@ -22,6 +31,8 @@ VoxelGrouping group_points(const PointCloud& cloud, float resolution, int thread
   }
   map.means.resize(g.keys.size());
   map.covariances.resize(g.keys.size());
+  s.sums.assign(g.keys.size(), Vec3d{0, 0, 0});
+  s.moments.assign(g.keys.size(), Sym3d{0, 0, 0, 0, 0, 0});
   return g;
 }
 
@@ -29,9 +40,10 @@ VoxelGrouping group_points(const PointCloud& cloud, float resolution, int thread
 
 GaussianVoxelMap build_voxel_map(const PointCloud& cloud, float resolution, int threads) {
   GaussianVoxelMap map;
-  const VoxelGrouping g = group_points(cloud, resolution, threads, map);
-  std::vector<Vec3d> sums(map.size(), Vec3d{0, 0, 0});
-  std::vector<Sym3d> cov_sums(map.size(), Sym3d{0, 0, 0, 0, 0, 0});
+  VoxelScratch& s = voxel_map_scratch();
+  const VoxelGrouping& g = group_points(cloud, resolution, threads, map, s);
+  std::vector<Vec3d>& sums = s.sums;
+  std::vector<Sym3d>& cov_sums = s.moments;
   for (std::size_t i = 0; i < cloud.size(); ++i) {
     const uint32_t v = g.voxel_of[i];
     if (v == kNoVoxel) continue;
@@ -51,9 +63,10 @@ GaussianVoxelMap build_voxel_map(const PointCloud& cloud, float resolution, int 
 GaussianVoxelMap build_ndt_voxel_map(const PointCloud& cloud, float resolution, const NdtVoxelParams& params,
                                      int threads) {
   GaussianVoxelMap map;
-  const VoxelGrouping g = group_points(cloud, resolution, threads, map);
-  std::vector<Vec3d> sums(map.size(), Vec3d{0, 0, 0});
-  std::vector<Sym3d> scatters(map.size(), Sym3d{0, 0, 0, 0, 0, 0});
+  VoxelScratch& s = voxel_map_scratch();
+  const VoxelGrouping& g = group_points(cloud, resolution, threads, map, s);
+  std::vector<Vec3d>& sums = s.sums;
+  std::vector<Sym3d>& scatters = s.moments;
   for (std::size_t i = 0; i < cloud.size(); ++i) {
     const uint32_t v = g.voxel_of[i];
     if (v == kNoVoxel) continue;

@@ -1,4 +1,4 @@
-add_executable(bench_real_pair bench_real_pair.cpp frame_step.cpp)
+add_executable(bench_real_pair bench_real_pair.cpp frame_step.cpp ../support/heap_allocations.cpp)
 target_link_libraries(bench_real_pair PRIVATE canyon)
 
 # Odometry over the 8 KITTI HDL-64E scans: per-stage times and frames per second.
