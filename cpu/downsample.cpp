@@ -4,6 +4,14 @@
 #include "cpu/group_by_voxel.hpp"
 
 namespace canyon::cpu {
+namespace {
+
+VoxelScratch& downsample_scratch() {
+  thread_local VoxelScratch scratch;
+  return scratch;
+}
+
+}  // namespace
 
 PointCloud downsample(const PointCloud& cloud, const DownsampleParams& params, int threads) {
   const float min_sq = params.min_range * params.min_range;
@@ -18,10 +26,7 @@ PointCloud downsample(const PointCloud& cloud, const DownsampleParams& params, i
     return out;
   }
   const float inv = 1.0f / params.leaf;
-  // The calling thread's, through a local reference: in the parallel loop, the thread_local's own name would
-  // mean each worker's copy.
-  thread_local VoxelScratch kept;
-  VoxelScratch& s = kept;
+  VoxelScratch& s = downsample_scratch();
   std::vector<uint64_t>& keys = s.keys;
   VoxelGrouping& g = s.grouping;
   std::vector<Vec3d>& sums = s.sums;

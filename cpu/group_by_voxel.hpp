@@ -5,7 +5,8 @@
 //
 // Its buffers (VoxelScratch) stay with the calling thread from call to call, so grouping a frame's scan asks
 // the heap for nothing once scans stop growing. Downsampling and voxel maps keep one each: their point counts
-// differ tenfold, and a hash table sized for the larger would slow the smaller.
+// differ tenfold, and a hash table sized for the larger would slow the smaller. Each hands its parallel loops a
+// reference from a function: inside an OpenMP region, a thread_local's own name means each worker's copy.
 #include <cstdint>
 #include <utility>
 #include <vector>
