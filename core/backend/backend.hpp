@@ -68,7 +68,7 @@ struct CorrespondenceParams {
   FactorKind factor = FactorKind::kGicp;
   float max_distance = 1.0f;  // k-d tree targets: nearest neighbours further than this are ignored
   int neighbor_voxels = 1;    // VGICP: 1, 7 or 27 voxels around each transformed point
-  RobustKernel kernel{0.0f};
+  RobustKernel kernel;
   // NDT: which voxels a point scores against, the score's constants, and the chart's derivatives at the
   // pose being linearised (set by the NDT solver for each evaluation).
   NdtSearch ndt_search = NdtSearch::kDirect7;

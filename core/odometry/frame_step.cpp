@@ -29,7 +29,7 @@ RegistrationParams registration_params(const OdometryParams& params) {
   c.factor = method.factor;
   c.max_distance = params.max_correspondence_distance;
   c.neighbor_voxels = params.neighbor_voxels;
-  c.kernel = RobustKernel{params.huber_delta};
+  c.kernel = params.robust_kernel;
   c.ndt_search = params.ndt.search == "default" ? method.ndt_search : parse_ndt_search(params.ndt.search);
   c.ndt_constants = ndt_score_constants(params.ndt.solver.outlier_ratio, params.voxel_resolution);
   return r;

@@ -20,6 +20,10 @@ const char* regularization_name(CovarianceRegularization r) {
   return "plane";
 }
 
+const std::pair<RobustKernelType, const char*> kKernels[] = {{RobustKernelType::kNone, "none"},
+                                                            {RobustKernelType::kHuber, "huber"},
+                                                            {RobustKernelType::kGemanMcClure, "geman-mcclure"}};
+
 CovarianceRegularization parse_regularization(const std::string& s, const std::string& source) {
   if (s == "plane") return CovarianceRegularization::kPlane;
   if (s == "min_eigenvalue") return CovarianceRegularization::kMinEigenvalue;
@@ -55,6 +59,20 @@ const std::pair<NdtSearch, const char*> kNdtSearches[] = {{NdtSearch::kKdTree, "
 
 }  // namespace
 
+RobustKernelType parse_robust_kernel(const std::string& name) {
+  for (const auto& [type, n] : kKernels) {
+    if (name == n) return type;
+  }
+  throw InputError("robust_kernel.type must be none, huber or geman-mcclure, got '" + name + "'");
+}
+
+const char* robust_kernel_name(RobustKernelType type) {
+  for (const auto& [t, n] : kKernels) {
+    if (t == type) return n;
+  }
+  return "none";
+}
+
 NdtSearch parse_ndt_search(const std::string& name) {
   std::string known;
   for (const auto& [mode, n] : kNdtSearches) {
@@ -80,7 +98,7 @@ json to_json(const OdometryParams& p) {
       {"voxel_resolution", p.voxel_resolution},
       {"neighbor_voxels", p.neighbor_voxels},
       {"max_correspondence_distance", p.max_correspondence_distance},
-      {"huber_delta", p.huber_delta},
+      {"robust_kernel", {{"type", robust_kernel_name(p.robust_kernel.type)}, {"scale", p.robust_kernel.scale}}},
       {"solver", {{"max_iterations", p.solver.max_iterations}, {"levenberg_marquardt", p.solver.levenberg_marquardt},
                   {"initial_lambda", p.solver.initial_lambda}, {"max_inner_iterations", p.solver.max_inner_iterations},
                   {"rotation_epsilon", p.solver.rotation_epsilon},
@@ -109,7 +127,7 @@ json to_json(const OdometryParams& p) {
 
 void update_from_json(OdometryParams& p, const json& j, const std::string& source) {
   reject_unknown(j, {"method", "downsample", "covariance", "voxel_resolution", "neighbor_voxels",
-                     "max_correspondence_distance", "huber_delta", "solver", "ndt", "deskew", "scan_to_model",
+                     "max_correspondence_distance", "robust_kernel", "solver", "ndt", "deskew", "scan_to_model",
                      "keyframes", "health", "recovery", "loam"},
                  source, "");
   read(j, "method", p.method, source, "");
@@ -131,7 +149,18 @@ void update_from_json(OdometryParams& p, const json& j, const std::string& sourc
   read(j, "voxel_resolution", p.voxel_resolution, source, "");
   read(j, "neighbor_voxels", p.neighbor_voxels, source, "");
   read(j, "max_correspondence_distance", p.max_correspondence_distance, source, "");
-  read(j, "huber_delta", p.huber_delta, source, "");
+  if (j.contains("robust_kernel")) {
+    const json& r = j["robust_kernel"];
+    reject_unknown(r, {"type", "scale"}, source, "robust_kernel.");
+    std::string type = robust_kernel_name(p.robust_kernel.type);
+    read(r, "type", type, source, "robust_kernel.");
+    try {
+      p.robust_kernel.type = parse_robust_kernel(type);
+    } catch (const InputError& e) {
+      throw InputError(source + ": " + e.what());
+    }
+    read(r, "scale", p.robust_kernel.scale, source, "robust_kernel.");
+  }
   if (j.contains("solver")) {
     const json& s = j["solver"];
     reject_unknown(s, {"max_iterations", "levenberg_marquardt", "initial_lambda", "max_inner_iterations",
@@ -222,7 +251,8 @@ void validate(const OdometryParams& p) {
   if (!(p.voxel_resolution > 0.0f)) fail("voxel_resolution must be > 0");
   if (p.neighbor_voxels != 1 && p.neighbor_voxels != 7 && p.neighbor_voxels != 27) fail("neighbor_voxels must be 1, 7 or 27");
   if (!(p.max_correspondence_distance > 0.0f)) fail("max_correspondence_distance must be > 0");
-  if (!(p.huber_delta >= 0.0f)) fail("huber_delta must be >= 0");
+  if (!(p.robust_kernel.scale > 0.0f && std::isfinite(p.robust_kernel.scale)))
+    fail("robust_kernel.scale must be a finite number > 0");
   if (p.solver.max_iterations < 1) fail("solver.max_iterations must be >= 1");
   if (!(p.solver.degeneracy_ratio >= 0.0 && p.solver.degeneracy_ratio < 1.0)) fail("solver.degeneracy_ratio must be in [0, 1)");
   if (p.keyframes.window < 1) fail("keyframes.window must be >= 1");

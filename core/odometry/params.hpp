@@ -69,7 +69,7 @@ struct OdometryParams {
   float voxel_resolution = 1.0f;
   int neighbor_voxels = 1;
   float max_correspondence_distance = 1.0f;
-  float huber_delta = 0.0f;  // 0: no robust kernel
+  RobustKernel robust_kernel;  // none, as the originals run; see README "Moving objects"
   SolverParams solver;
   NdtParams ndt;
   bool deskew = false;         // undistort each scan from its per-point times, constant velocity
@@ -88,6 +88,9 @@ void update_from_file(OdometryParams& params, const std::filesystem::path& path)
 // Throws InputError when a value is out of range (negative leaf, k < 3, neighbour voxels not 1/7/27, ...).
 void validate(const OdometryParams& params);
 
+// "none", "huber", "geman-mcclure"; InputError listing them for another name.
+RobustKernelType parse_robust_kernel(const std::string& name);
+const char* robust_kernel_name(RobustKernelType type);
 // "kdtree", "direct26", "direct7", "direct1"; InputError listing them for another name.
 NdtSearch parse_ndt_search(const std::string& name);
 const char* ndt_search_name(NdtSearch search);

@@ -9,18 +9,18 @@ namespace canyon {
 
 const std::vector<Method>& registered_methods() {
   const std::vector<std::string> all = concrete_backend_names();
-  const std::vector<std::string> gauss_newton = {"covariance", "max_correspondence_distance", "huber_delta", "solver"};
+  const std::vector<std::string> gauss_newton = {"covariance", "max_correspondence_distance", "robust_kernel", "solver"};
   static const std::vector<Method> methods = {
       {"icp", "ICP", "point-to-point ICP (Besl and McKay 1992) with a k-d tree", false, TargetKind::kKdTree,
        FactorKind::kPointToPoint, SolverKind::kGaussNewton, NdtSearch::kDirect7,
-       {"max_correspondence_distance", "huber_delta", "solver"}, all},
+       {"max_correspondence_distance", "robust_kernel", "solver"}, all},
       {"gicp", "G-ICP, FastGICP",
        "Generalized-ICP (Segal et al. 2009), plane-regularised covariances, k-d tree correspondences", true,
        TargetKind::kKdTree, FactorKind::kGicp, SolverKind::kGaussNewton, NdtSearch::kDirect7, gauss_newton, all},
       {"vgicp", "FastVGICP, FastVGICP-CUDA (cuda backend)",
        "Voxelized G-ICP (Koide et al. 2021): Gaussian voxel map, 1/7/27 neighbour voxels", true,
        TargetKind::kVoxelMap, FactorKind::kGicp, SolverKind::kGaussNewton, NdtSearch::kDirect7,
-       {"covariance", "voxel_resolution", "neighbor_voxels", "huber_delta", "solver"}, all},
+       {"covariance", "voxel_resolution", "neighbor_voxels", "robust_kernel", "solver"}, all},
       {"ndt", "NDT (PCL)",
        "NDT (Magnusson 2009) as PCL 1.13 runs it: voxel normal distributions, Newton with More-Thuente line "
        "search, voxel means within one resolution (KDTREE)",

@@ -82,6 +82,40 @@ TEST_F(Cli, ConfigErrorsNameTheFile) {
   }
 }
 
+// The robust kernel from flags lands in summary.json, whose parameters rerun the same poses; a kernel canyon
+// lacks is an error listing the ones it has, naming the config file when it comes from one.
+TEST_F(Cli, RobustKernelFromFlagsOrConfig) {
+  const auto seq = make_sequence(4);
+  const auto out = test::temp_dir("cli_kernel");
+  Result r = run("odometry " + seq.string() + " --backend cpu --robust-kernel geman-mcclure --kernel-scale 2 -o " +
+                 (out / "flags").string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const nlohmann::json s = nlohmann::json::parse(std::ifstream(out / "flags" / "summary.json"));
+  EXPECT_EQ(s["parameters"]["robust_kernel"]["type"], "geman-mcclure");
+  EXPECT_EQ(s["parameters"]["robust_kernel"]["scale"].get<double>(), 2.0);
+  r = run("odometry " + seq.string() + " --backend cpu --config " + (out / "flags" / "summary.json").string() +
+          " -o " + (out / "config").string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto a = read_trajectory(out / "flags" / "poses_kitti.txt", TrajectoryFormat::kKitti);
+  const auto b = read_trajectory(out / "config" / "poses_kitti.txt", TrajectoryFormat::kKitti);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) EXPECT_TRUE(a.poses[i].isApprox(b.poses[i], 0.0)) << i;
+
+  r = run("odometry " + seq.string() + " --backend cpu --robust-kernel cauchy -o " + (out / "bad").string());
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.output.find("none, huber or geman-mcclure"), std::string::npos) << r.output;
+  std::ofstream(out / "bad.json") << R"({"robust_kernel": {"type": "tukey"}})";
+  r = run("odometry " + seq.string() + " --backend cpu --config " + (out / "bad.json").string() + " -o " +
+          (out / "bad2").string());
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.output.find((out / "bad.json").string()), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("'tukey'"), std::string::npos) << r.output;
+  r = run("odometry " + seq.string() + " --backend cpu --robust-kernel huber --kernel-scale 0 -o " +
+          (out / "bad3").string());
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.output.find("robust_kernel.scale"), std::string::npos) << r.output;
+}
+
 TEST_F(Cli, OdometryWritesTrajectoriesTimesAndSummary) {
   const auto seq = make_sequence(6);
   const auto out = test::temp_dir("cli_out");

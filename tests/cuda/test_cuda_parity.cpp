@@ -234,7 +234,7 @@ struct LinearizeCase {
   TargetKind target;
   FactorKind factor;
   int neighbor_voxels;
-  float huber;
+  RobustKernel kernel;
   NdtSearch ndt_search = NdtSearch::kDirect7;
 };
 
@@ -244,16 +244,17 @@ TEST(CudaParity, LinearSystemsMatchTheCpuAwayFromTheOptimum) {
   cuda::CudaBackend gpu(0, 0);
   const std::vector<NamedScan> scans = test::parity_scans();
   const LinearizeCase cases[] = {
-      {"vgicp 1 voxel", TargetKind::kVoxelMap, FactorKind::kGicp, 1, 0.0f},
-      {"vgicp 7 voxels", TargetKind::kVoxelMap, FactorKind::kGicp, 7, 0.0f},
-      {"vgicp 27 voxels", TargetKind::kVoxelMap, FactorKind::kGicp, 27, 0.0f},
-      {"vgicp 7 voxels, huber", TargetKind::kVoxelMap, FactorKind::kGicp, 7, 1.0f},
-      {"gicp", TargetKind::kKdTree, FactorKind::kGicp, 1, 0.0f},
-      {"icp", TargetKind::kKdTree, FactorKind::kPointToPoint, 1, 0.0f},
-      {"ndt kdtree", TargetKind::kNdtVoxelMap, FactorKind::kNdt, 1, 0.0f, NdtSearch::kKdTree},
-      {"ndt direct26", TargetKind::kNdtVoxelMap, FactorKind::kNdt, 1, 0.0f, NdtSearch::kDirect26},
-      {"ndt direct7", TargetKind::kNdtVoxelMap, FactorKind::kNdt, 1, 0.0f, NdtSearch::kDirect7},
-      {"ndt direct1", TargetKind::kNdtVoxelMap, FactorKind::kNdt, 1, 0.0f, NdtSearch::kDirect1},
+      {"vgicp 1 voxel", TargetKind::kVoxelMap, FactorKind::kGicp, 1, {}},
+      {"vgicp 7 voxels", TargetKind::kVoxelMap, FactorKind::kGicp, 7, {}},
+      {"vgicp 27 voxels", TargetKind::kVoxelMap, FactorKind::kGicp, 27, {}},
+      {"vgicp 7 voxels, huber", TargetKind::kVoxelMap, FactorKind::kGicp, 7, {RobustKernelType::kHuber, 1.0f}},
+      {"gicp, geman-mcclure", TargetKind::kKdTree, FactorKind::kGicp, 1, {RobustKernelType::kGemanMcClure, 1.0f}},
+      {"gicp", TargetKind::kKdTree, FactorKind::kGicp, 1, {}},
+      {"icp", TargetKind::kKdTree, FactorKind::kPointToPoint, 1, {}},
+      {"ndt kdtree", TargetKind::kNdtVoxelMap, FactorKind::kNdt, 1, {}, NdtSearch::kKdTree},
+      {"ndt direct26", TargetKind::kNdtVoxelMap, FactorKind::kNdt, 1, {}, NdtSearch::kDirect26},
+      {"ndt direct7", TargetKind::kNdtVoxelMap, FactorKind::kNdt, 1, {}, NdtSearch::kDirect7},
+      {"ndt direct1", TargetKind::kNdtVoxelMap, FactorKind::kNdt, 1, {}, NdtSearch::kDirect1},
   };
   // Pairs: each synthetic sweep against the other, and the real pair.
   for (std::size_t t = 0; t + 1 < scans.size(); t += 2) {
@@ -272,7 +273,7 @@ TEST(CudaParity, LinearSystemsMatchTheCpuAwayFromTheOptimum) {
       CorrespondenceParams cp;
       cp.factor = lc.factor;
       cp.neighbor_voxels = lc.neighbor_voxels;
-      cp.kernel = RobustKernel{lc.huber};
+      cp.kernel = lc.kernel;
       cp.ndt_search = lc.ndt_search;
       cp.ndt_constants = ndt_score_constants(0.55, 1.0);
       cp.ndt_derivatives = euler_derivatives(euler_coordinates(pose_off_optimum()));

@@ -229,7 +229,7 @@ def written_text():
     matrix = b"1 0 0 0.5\n0 1 0 0\n0 0 1 0\n0 0 0 1\n"
     config = (b'{"method": "ndt-omp", "downsample": {"leaf": 0.5, "min_range": 1, "max_range": 80},'
               b' "covariance": {"k": 20, "regularization": "min_eigenvalue"}, "voxel_resolution": 2,'
-              b' "neighbor_voxels": 7, "max_correspondence_distance": 1.5, "huber_delta": 0.1,'
+              b' "neighbor_voxels": 7, "max_correspondence_distance": 1.5, "robust_kernel": {"type": "huber", "scale": 0.1},'
               b' "solver": {"max_iterations": 30, "levenberg_marquardt": true, "initial_lambda": 1e-4,'
               b' "max_inner_iterations": 5, "rotation_epsilon": 1e-5, "translation_epsilon": 1e-4},'
               b' "ndt": {"search": "direct7", "outlier_ratio": 0.55, "step_size": 0.1, "transformation_epsilon": 0.01,'

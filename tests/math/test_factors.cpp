@@ -47,7 +47,7 @@ TEST(GicpFactor, GradientMatchesFiniteDifferences) {
   LinearSystem6 acc;
   clear(acc);
   for (std::size_t i = 0; i < src.size(); ++i) {
-    ASSERT_TRUE(accumulate_gicp_factor(to_rigidf(T), src[i], cs[i], dst[i], ct[i], RobustKernel{0}, acc));
+    ASSERT_TRUE(accumulate_gicp_factor(to_rigidf(T), src[i], cs[i], dst[i], ct[i], RobustKernel{}, acc));
   }
   const double h = 1e-4;
   for (int k = 0; k < 6; ++k) {

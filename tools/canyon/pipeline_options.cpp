@@ -49,6 +49,11 @@ void add_pipeline_options(CLI::App& app, PipelineOptions& o) {
                                                "the method's own, ndt kdtree, ndt-omp direct7)");
   app.add_option("--neighbor-voxels", o.neighbor_voxels, "VGICP neighbour voxels: 1, 7 or 27 (default 1)");
   app.add_option("--max-correspondence", o.max_correspondence, "G-ICP/ICP max correspondence distance, m (default 1)");
+  app.add_option("--robust-kernel", o.robust_kernel,
+                 "point-wise methods: none, huber or geman-mcclure on each residual (default none; README: Moving "
+                 "objects)");
+  app.add_option("--kernel-scale", o.kernel_scale,
+                 "the robust kernel's scale: Mahalanobis for gicp/vgicp, metres for icp (default 1)");
   app.add_option("-k,--neighbors", o.k, "neighbours per covariance (default 10)");
   app.add_option("--min-range", o.min_range, "drop points closer than this, m (default 0.5)");
   app.add_option("--max-range", o.max_range, "drop points beyond this, m (default 120)");
@@ -66,6 +71,8 @@ OdometryParams resolve_params(const PipelineOptions& o) {
   if (o.neighbor_voxels) p.neighbor_voxels = *o.neighbor_voxels;
   if (o.max_correspondence) p.max_correspondence_distance = *o.max_correspondence;
   if (o.k) p.covariance.k = *o.k;
+  if (o.robust_kernel) p.robust_kernel.type = parse_robust_kernel(*o.robust_kernel);
+  if (o.kernel_scale) p.robust_kernel.scale = *o.kernel_scale;
   if (o.min_range) p.downsample.min_range = *o.min_range;
   if (o.max_range) p.downsample.max_range = *o.max_range;
   if (o.max_iterations) {

@@ -11,11 +11,11 @@
 namespace canyon::cli {
 
 struct PipelineOptions {
-  std::optional<std::string> method, ndt_search;
+  std::optional<std::string> method, ndt_search, robust_kernel;
   std::string backend = "auto";
   int threads = 0;
   std::string config;
-  std::optional<float> leaf, voxel_resolution, max_correspondence, min_range, max_range;
+  std::optional<float> leaf, voxel_resolution, max_correspondence, min_range, max_range, kernel_scale;
   std::optional<int> neighbor_voxels, k, max_iterations;
   bool deskew = false;
   bool scan_to_model = false;
