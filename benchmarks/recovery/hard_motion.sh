@@ -5,13 +5,18 @@
 # is more than 0.2 m or 2 deg off the truth. One Markdown row per run (benchmarks/RESULTS.md).
 # The sweeps are simulated without motion distortion: a shake of up to 90 deg/s bends a 0.1 s sweep by several
 # degrees, which only a per-point motion model (an IMU) could undo at 2 Hz.
-# Usage: hard_motion.sh [CANYON_BINARY] [WORK_DIR] [FRAMES] [METHODS] [THREADS]
+# Usage: hard_motion.sh [CANYON_BINARY] [WORK_DIR] [FRAMES] [METHODS] [THREADS] [RECOVERY] [CONFIG]
+#   RECOVERY: "true false" (default), "true" or "false"; CONFIG: more JSON members for every run, e.g.
+#   '"robust_kernel": {"type": "huber", "scale": 0.3}', written into each run's config.
 set -euo pipefail
 canyon=${1:-build/bin/canyon}
 work=${2:-/tmp/canyon_hard_motion}
 frames=${3:-60}
 methods=${4:-gicp vgicp}
 threads=${5:-2}
+recoveries=${6:-true false}
+config_extra=${7:-}
+tag=$(echo "$config_extra" | md5sum | cut -c1-8)  # runs with different configs keep apart
 python=/usr/bin/python3
 mkdir -p "$work"
 echo "| preset | seed | method | target | recovery | failed frames | ok / degenerate / recovered / failed | APE rmse m | recovery median ms | frame mean ms |"
@@ -23,10 +28,10 @@ for preset in open canyon; do
                        --no-distortion -o "$seq" > /dev/null
     for m in $methods; do
       for target in scan model; do
-        for recovery in true false; do
-          out=$work/runs/$preset-$seed/$m-$target-$recovery
-          config=$work/recovery_$recovery.json
-          echo "{\"recovery\": {\"enabled\": $recovery}}" > "$config"
+        for recovery in $recoveries; do
+          out=$work/runs/$preset-$seed/$m-$target-$recovery-$tag
+          config=$work/config-$recovery-$tag.json
+          echo "{\"recovery\": {\"enabled\": $recovery}${config_extra:+, $config_extra}}" > "$config"
           extra=()
           [ $target = model ] && extra=(--scan-to-model)
           "$canyon" odometry "$seq" --backend cpu --threads "$threads" --method "$m" --config "$config" "${extra[@]}" \
