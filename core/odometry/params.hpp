@@ -32,13 +32,13 @@ struct HealthParams {
 
 // Re-registration of a point-wise frame that failed its health check (core/odometry/recovery.hpp). Each
 // hypothesis is aligned on Gaussian voxel maps of 2 * coarse_leaf, then coarse_leaf, before the method runs
-// from it. On canyon's 2 Hz handheld drives (20-40 deg between frames, 3-5 m of travel) zero motion, the
-// prediction and the predicted travel without its turn at -30, 0 and +30 deg of yaw brought every frame back
-// where the prediction alone lost most of them.
+// from it. On canyon's 2 Hz handheld drives (20-50 deg between frames, 1.5-5 m of travel) zero motion, the
+// prediction and the predicted travel (its world direction kept) at 0, +-30 and +-60 deg of yaw lost 2-17 of
+// 354 frames where the prediction alone lost 262-271; +-30 alone lost 5-19, missing turns of 50 deg.
 struct RecoveryParams {
   bool enabled = true;
-  float coarse_leaf = 2.0f;                         // m
-  std::vector<double> yaw_offsets_deg{-30.0, 30.0};  // about the sensor's z, beside 0
+  float coarse_leaf = 2.0f;                                       // m
+  std::vector<double> yaw_offsets_deg{-60.0, -30.0, 30.0, 60.0};  // about the sensor's z, beside 0
   int coarse_iterations = 30;
 };
 

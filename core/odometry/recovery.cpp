@@ -29,7 +29,7 @@ std::vector<Hypothesis> recovery_hypotheses(const Eigen::Isometry3d& T_target_la
   yaws.insert(yaws.end(), params.yaw_offsets_deg.begin(), params.yaw_offsets_deg.end());
   for (double deg : yaws) {
     Eigen::Isometry3d travel = Eigen::Isometry3d::Identity();
-    travel.translation() = motion.translation();
+    travel.translation() = motion.linear().transpose() * motion.translation();  // the world direction kept
     travel.linear() = Eigen::AngleAxisd(deg * M_PI / 180.0, Eigen::Vector3d::UnitZ()).toRotationMatrix();
     out.push_back({T_target_last * travel, yaw_name(deg)});
   }

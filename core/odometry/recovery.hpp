@@ -22,9 +22,11 @@ struct Hypothesis {
   std::string name;
 };
 
-// Zero motion, the prediction, and the prediction's travel without its turn at yaw 0 and at each of
-// params.yaw_offsets_deg. T_target_last: the last frame's pose in the target's frame; motion: the
-// predicted motion from the last frame to this one.
+// Zero motion, the prediction, and the prediction's travel at yaw 0 and at each of params.yaw_offsets_deg.
+// The travel keeps its direction in the world: it is the motion's translation with the motion's own turn
+// undone, since a shaken sensor turns while the vehicle carrying it does not (a vehicle that turns is the
+// prediction's case). T_target_last: the last frame's pose in the target's frame; motion: the predicted
+// motion from the last frame to this one.
 std::vector<Hypothesis> recovery_hypotheses(const Eigen::Isometry3d& T_target_last, const Eigen::Isometry3d& motion,
                                             const RecoveryParams& params);
 

@@ -29,9 +29,14 @@ TEST(RecoveryHypotheses, ZeroMotionThePredictionAndItsTravelAtEachYaw) {
   EXPECT_TRUE(h[1].T_target_frame.isApprox(last * motion));
   const char* names[] = {"travel, yaw +0 deg", "travel, yaw -30 deg", "travel, yaw +45 deg"};
   const double yaws[] = {0.0, -30.0, 45.0};
+  // The travel keeps its direction in the world: the last motion's translation with that motion's turn undone
+  // (a shaken sensor turns without the vehicle turning), i.e. (3, 0.5) turned by -25 deg.
+  const Eigen::Vector3d travel = Eigen::AngleAxisd(-25.0 * M_PI / 180.0, Eigen::Vector3d::UnitZ()) *
+                                 Eigen::Vector3d(3.0, 0.5, 0.0);
   for (int i = 0; i < 3; ++i) {
     EXPECT_EQ(h[std::size_t(2 + i)].name, names[i]);
-    EXPECT_TRUE(h[std::size_t(2 + i)].T_target_frame.isApprox(last * pose(yaws[i], 3.0, 0.5), 1e-12)) << names[i];
+    EXPECT_TRUE(h[std::size_t(2 + i)].T_target_frame.isApprox(last * pose(yaws[i], travel.x(), travel.y()), 1e-12))
+        << names[i];
   }
 }
 
