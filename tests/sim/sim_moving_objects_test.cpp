@@ -9,18 +9,11 @@
 
 #include "core/odometry/register_scans.hpp"
 #include "cpu/cpu_backend.hpp"
+#include "tests/sim/sim_test_support.hpp"
 #include "tools/sim/simulator.hpp"
 
 namespace canyon::sim {
 namespace {
-
-PointCloud static_points(const PointCloud& cloud) {
-  std::vector<std::size_t> keep;
-  for (std::size_t n = 0; n < cloud.size(); ++n) {
-    if (!cloud.moving[n]) keep.push_back(n);
-  }
-  return select(cloud, keep);
-}
 
 struct Pair {
   Frame target, source;
@@ -51,8 +44,8 @@ double offset(const Pair& pair, const std::string& method, RobustKernel kernel, 
   OdometryParams params;
   params.method = method;
   params.robust_kernel = kernel;
-  const PointCloud target = static_only ? static_points(pair.target.cloud) : pair.target.cloud;
-  const PointCloud source = static_only ? static_points(pair.source.cloud) : pair.source.cloud;
+  const PointCloud target = static_only ? test::static_points(pair.target.cloud) : pair.target.cloud;
+  const PointCloud source = static_only ? test::static_points(pair.source.cloud) : pair.source.cloud;
   const RegistrationResult r = register_scans(backend, target, source, pair.truth, params);
   return (pair.truth.inverse() * r.T_target_source).translation().norm();
 }

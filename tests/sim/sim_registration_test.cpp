@@ -9,20 +9,13 @@
 #include "core/odometry/deskew.hpp"
 #include "core/odometry/register_scans.hpp"
 #include "cpu/cpu_backend.hpp"
+#include "tests/sim/sim_test_support.hpp"
 #include "tools/sim/simulator.hpp"
 
 namespace canyon::sim {
 namespace {
 
 constexpr double kDeg = 180.0 / M_PI;
-
-PointCloud static_points(const PointCloud& cloud) {
-  std::vector<std::size_t> keep;
-  for (std::size_t n = 0; n < cloud.size(); ++n) {
-    if (!cloud.moving[n]) keep.push_back(n);
-  }
-  return select(cloud, keep);
-}
 
 struct Error {
   double translation, rotation_deg;
@@ -55,7 +48,7 @@ Error worst_gicp_error(const std::vector<Frame>& frames, bool deskew_with_truth,
   const OdometryParams params;  // G-ICP with the spine's defaults
   Error worst{0.0, 0.0};
   for (std::size_t k = 0; k + 2 < frames.size(); ++k) {
-    PointCloud target = static_points(frames[k].cloud), source = static_points(frames[k + 1].cloud);
+    PointCloud target = test::static_points(frames[k].cloud), source = test::static_points(frames[k + 1].cloud);
     if (deskew_with_truth) {
       target = deskew(target, truth_between(frames[k], frames[k + 1]), 0.1);
       source = deskew(source, truth_between(frames[k + 1], frames[k + 2]), 0.1);

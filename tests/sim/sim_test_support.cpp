@@ -81,4 +81,12 @@ double SurfaceDistance::operator()(const Eigen::Vector3d& p, double limit) const
   return best;
 }
 
+PointCloud static_points(const PointCloud& cloud) {
+  std::vector<std::size_t> keep;
+  for (std::size_t n = 0; n < cloud.size(); ++n) {
+    if (!cloud.moving[n]) keep.push_back(n);
+  }
+  return select(cloud, keep);
+}
+
 }  // namespace canyon::sim::test

@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/types/point_cloud.hpp"
 #include "tools/sim/ego_trajectory.hpp"
 #include "tools/sim/scene.hpp"
 
@@ -22,6 +23,9 @@ class ConstantVelocityEgo : public EgoTrajectory {
   Eigen::Isometry3d start_;
   Eigen::Vector3d omega_, velocity_;
 };
+
+// The points of a simulated scan that lie on the static world (the `moving` flag clear).
+PointCloud static_points(const PointCloud& cloud);
 
 // A closed box [-half, half]^3 seen from inside: every beam of every sensor returns from it.
 StaticScene room_scene(double half, PointLabel label = PointLabel::kBuilding);
