@@ -27,6 +27,8 @@ uint64_t order_key(T v) {
 
 template <typename T>
 bool is_clock_reading(T v) {
+  // Compared as doubles for floating-point fields: 1e15 is exact there, not rounded to float's 999999986991104.
+  if constexpr (std::is_floating_point_v<T>) return std::abs(double(v)) > double(kAbsoluteNanoseconds);
   if constexpr (std::is_signed_v<T>) return v > int64_t(kAbsoluteNanoseconds) || v < -int64_t(kAbsoluteNanoseconds);
   return v > kAbsoluteNanoseconds;
 }

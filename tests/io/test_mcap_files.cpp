@@ -1,7 +1,10 @@
 // MCAP files written byte by byte at test time: every chunk layout canyon reads, and every way a file goes bad.
 #include <gtest/gtest.h>
 
+#include <cstring>
+
 #include "core/io/recording.hpp"
+#include "core/types/error.hpp"
 #include "tests/io/io_fixtures.hpp"
 #include "tests/io/ros2_bag_fixtures.hpp"
 #include "tests/support/test_data.hpp"
@@ -162,6 +165,48 @@ TEST(McapFiles, ACorruptChunkIsAnErrorNamingTheMessage) {
     const fs::path linear_file = write("corrupt_linear.mcap", linear.bytes);
     EXPECT_INPUT_ERROR([&] { open_recording(linear_file); }, "corrupt_linear.mcap",
                        "chunk at byte " + std::to_string(linear.chunk_offsets[1]));
+  }
+}
+
+// Sizes a chunk's header states, overwritten in place: the uncompressed size at byte 25 of the record, the stored
+// size after the compression name.
+void state_chunk_sizes(test::McapBytes& f, std::size_t chunk, uint64_t uncompressed, uint64_t stored) {
+  const std::size_t at = f.chunk_offsets[chunk];
+  uint32_t name = 0;
+  std::memcpy(&name, f.bytes.data() + at + 37, 4);
+  std::memcpy(f.bytes.data() + at + 25, &uncompressed, 8);
+  std::memcpy(f.bytes.data() + at + 41 + name, &stored, 8);
+}
+
+TEST(McapFiles, ImpossibleChunkSizesAreRefusedBeforeAllocating) {
+  for (const bool summary : {true, false}) {
+    SCOPED_TRACE(summary ? "with a summary" : "without a summary");
+    test::McapBytes f = test::write_mcap({McapTopic{}}, cloud_messages(3), {"zstd", true, 1, summary});
+    uint64_t stored = 0;
+    std::memcpy(&stored, f.bytes.data() + f.chunk_offsets[1] + 41 + 4, 8);
+    test::McapBytes huge = f;
+    state_chunk_sizes(huge, 1, uint64_t{1} << 63, stored);
+    const fs::path file = write("huge.mcap", huge.bytes);
+    RecordingOptions options;
+    options.record_stamps = true;
+    auto open_and_read = [&] { open_recording(file, options)->read(1); };
+    EXPECT_INPUT_ERROR(open_and_read, "huge.mcap", "chunk at byte " + std::to_string(f.chunk_offsets[1]),
+                       "states 9223372036854775808 bytes decompressed from " + std::to_string(stored));
+    // A stored size past the end makes the chunk look cut: its stated size is capped by the bytes present, and
+    // 1024 times a stored size this large no longer wraps around to let 2^56 bytes through (a fuzzer's find).
+    test::McapBytes cut = f;
+    state_chunk_sizes(cut, 1, (uint64_t{1} << 56) - 1, uint64_t{1} << 62);
+    const fs::path cut_file = write("cut_sizes.mcap", cut.bytes);
+    const std::string chunk = "chunk at byte " + std::to_string(f.chunk_offsets[1]) + " (zstd): corrupt zstd data";
+    if (!summary) {  // the walk through the data decodes the chunk on opening
+      EXPECT_INPUT_ERROR([&] { open_recording(cut_file, options); }, "cut_sizes.mcap", chunk);
+      continue;
+    }
+    const auto r = open_recording(cut_file, options);
+    ASSERT_EQ(r->size(), 3u);
+    test::expect_velodyne_cloud(r->read(0), points_of(0));
+    test::expect_velodyne_cloud(r->read(2), points_of(2));
+    EXPECT_INPUT_ERROR([&] { r->read(1); }, "cut_sizes.mcap, topic /points, message 1", chunk);
   }
 }
 

@@ -122,18 +122,20 @@ bool McapSource::chunk_at(uint64_t offset, ChunkRef& c) const {
       !mcap::parse_chunk_header(std::string_view(head).substr(mcap::kRecordHeaderBytes), h)) {
     return false;
   }
-  // Point clouds compress a few times at best; a stated size far beyond that is a corrupt header, refused
-  // before allocating for it.
-  if (h.uncompressed_size > 1024 * h.records_size + (uint64_t{64} << 20)) {
-    throw_file_error(path_, "the chunk at " + at_byte(offset) + " states " + std::to_string(h.uncompressed_size) +
-                                " bytes decompressed from " + std::to_string(h.records_size) + ": corrupt chunk");
-  }
   c.offset = offset;
   c.records_offset = offset + mcap::kRecordHeaderBytes + h.header_bytes;
   const uint64_t present = file_.size() - std::min(file_.size(), c.records_offset);
   c.cut = h.records_size > present;
   c.records_size = std::min(h.records_size, present);
-  c.uncompressed_size = h.uncompressed_size;
+  // Point clouds compress a few times at best; a stated size far beyond what the stored bytes could hold is a
+  // corrupt header, refused before allocating for it. The bound uses the bytes present (at most the file's size,
+  // so it cannot overflow); a cut chunk decodes only those, so its stated size is capped, not refused.
+  const uint64_t most = 1024 * c.records_size + (uint64_t{64} << 20);
+  if (!c.cut && h.uncompressed_size > most) {
+    throw_file_error(path_, "the chunk at " + at_byte(offset) + " states " + std::to_string(h.uncompressed_size) +
+                                " bytes decompressed from " + std::to_string(h.records_size) + ": corrupt chunk");
+  }
+  c.uncompressed_size = std::min(h.uncompressed_size, most);
   c.crc = h.uncompressed_crc;
   c.compression = h.compression;
   return true;
