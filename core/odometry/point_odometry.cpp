@@ -53,7 +53,7 @@ void PointOdometry::rebuild_local_map() {
 void PointOdometry::recover(FrameResult& r, const BackendCloud& cloud, const Eigen::Isometry3d& motion) {
   Stopwatch time;
   const std::vector<Hypothesis> hypotheses =
-      recovery_hypotheses(T_world_target_.inverse() * trajectory_.poses.back(), motion, params_.recovery);
+      recovery_hypotheses(T_world_target_.inverse() * T_world_last_, motion, params_.recovery);
   FrameResult candidate = r;
   auto judge = [&](const RegistrationResult& registration, double typical) {
     candidate.registration = registration;
@@ -101,17 +101,19 @@ FrameResult PointOdometry::add_frame(const PointCloud& scan, double stamp) {
   r.stamp = stamp;
   const bool first = trajectory_.empty();
   const double period = first ? last_period_ : stamp - trajectory_.stamps.back();
-  const bool deskewing = params_.deskew && scan.has_time() && !first;
+  const bool deskewing_wanted = params_.deskew && scan.has_time();
+  const bool deskewing = deskewing_wanted && !first;
+  const double middle = deskewing_wanted ? sweep_middle(scan, last_period_) : 0.0;  // the tracked instant
 
   // preprocess, features, optimize: the frame step, against the previous frame or the local map.
   const int steps = first ? 1 : periods_since_last_frame(period, last_period_);
   Eigen::Isometry3d prediction = Eigen::Isometry3d::Identity();
   if (!first) {
-    prediction = trajectory_.poses.back();
+    prediction = T_world_last_;
     for (int k = 0; k < steps; ++k) prediction = prediction * velocity_;
   }
   Stopwatch deskew_time;
-  const PointCloud undistorted = deskewing ? deskew(scan, velocity_, last_period_) : PointCloud();
+  const PointCloud undistorted = deskewing ? deskew(scan, velocity_, last_period_, middle) : PointCloud();
   const double deskew_ms = deskew_time.lap();
   FrameOutcome frame = step_.run(deskewing ? undistorted : scan, first ? nullptr : target_.get(),
                                  T_world_target_.inverse() * prediction);
@@ -153,17 +155,28 @@ FrameResult PointOdometry::add_frame(const PointCloud& scan, double stamp) {
       recent_inlier_ratios_.push_back(double(r.registration.inliers) / double(std::max<std::size_t>(r.points, 1)));
       if (recent_inlier_ratios_.size() > kRecentFrames) recent_inlier_ratios_.pop_front();
       T_world_frame = T_world_target_ * r.registration.T_target_source;
-      velocity = trajectory_.poses.back().inverse() * T_world_frame;
+      velocity = T_world_last_.inverse() * T_world_frame;
       if (steps > 1) velocity = se3_exp(se3_log(velocity) / double(steps));
       if (period > 0.0) motion_period = period / steps;
     }
   } else {
     r.health = {FrameVerdict::kOk, "first frame"};
   }
-  r.T_world_frame = T_world_frame;
+  // The first frame's stamp to its middle, from the first motion that passed; the written pose is at the stamp.
+  const bool reports_from_first = !first && !reported_from_first_ && r.health.verdict != FrameVerdict::kFailed;
+  const Eigen::Isometry3d T_report_track =
+      reports_from_first ? motion_over(velocity, first_middle_, motion_period) : T_report_track_;
+  r.T_world_frame = T_report_track * T_world_frame * motion_over(velocity, -middle, motion_period);
+  auto commit_pose = [&] {
+    T_world_last_ = T_world_frame;
+    T_report_track_ = T_report_track;
+    reported_from_first_ = reported_from_first_ || reports_from_first;
+    if (first) first_middle_ = middle;
+  };
   if (keep_out) {
+    commit_pose();
     r.times.total = total.lap();
-    trajectory_.push_back(stamp, T_world_frame);
+    trajectory_.push_back(stamp, r.T_world_frame);
     return r;
   }
 
@@ -174,13 +187,30 @@ FrameResult PointOdometry::add_frame(const PointCloud& scan, double stamp) {
     // The scan was undistorted with the previous frame's motion; before it becomes a target, undistort it
     // again with its own, just estimated. Otherwise each target carries the last estimate's error and the
     // next registration inherits it, which diverges on a turning drive.
-    cloud = step_.run(deskew(scan, velocity, motion_period), nullptr, Eigen::Isometry3d::Identity()).cloud;
+    cloud = step_.run(deskew(scan, velocity, motion_period, middle), nullptr, Eigen::Isometry3d::Identity()).cloud;
   }
+  commit_pose();
   velocity_ = velocity;
   last_period_ = motion_period;
   if (params_.scan_to_model) {
+    if (first && deskewing_wanted) first_scan_ = scan;
+    if (restart_) {
+      keyframes_.clear();
+      first_scan_.reset();
+    }
+    if (!first && first_scan_) {
+      // The first keyframe went in as measured, distorted by the motion that only now has an estimate: the
+      // frames registered to it (all of them, on a 10 Hz drive, until it leaves the window) would inherit the
+      // distortion, and each keyframe after them the error.
+      if (keyframes_.size() == 1) {
+        keyframes_.front().cloud =
+            step_.run(deskew(*first_scan_, velocity, motion_period, first_middle_), nullptr, Eigen::Isometry3d::Identity())
+                .cloud;
+        if (!is_new_keyframe(T_world_frame)) rebuild_local_map();
+      }
+      first_scan_.reset();
+    }
     r.times.map = stage.lap();
-    if (restart_) keyframes_.clear();
     if (is_new_keyframe(T_world_frame)) {
       keyframes_.push_back({std::move(cloud), T_world_frame});
       while (int(keyframes_.size()) > params_.keyframes.window) keyframes_.pop_front();
@@ -198,7 +228,7 @@ FrameResult PointOdometry::add_frame(const PointCloud& scan, double stamp) {
   }
   restart_ = false;
   r.times.total = total.lap();
-  trajectory_.push_back(stamp, T_world_frame);
+  trajectory_.push_back(stamp, r.T_world_frame);
   return r;
 }
 

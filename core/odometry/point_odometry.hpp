@@ -4,6 +4,7 @@
 // a constant-velocity guess) -> a health check, and recovery when it fails -> T_world_frame.
 #include <deque>
 #include <memory>
+#include <optional>
 
 #include "core/backend/backend.hpp"
 #include "core/odometry/frame_step.hpp"
@@ -36,6 +37,13 @@ class PointOdometry final : public OdometryPipeline {
   FrameStep step_;
   Recovery recovery_;
   Trajectory trajectory_;
+  // Poses are tracked where the sensor was mid-sweep when deskewing (core/odometry/deskew.hpp: sweep_middle),
+  // at the stamp otherwise, and written out at the stamp; T_report_track_ makes the first frame's written
+  // pose its stamp's, once the first motion is known.
+  Eigen::Isometry3d T_world_last_ = Eigen::Isometry3d::Identity();  // the last frame's tracked pose
+  Eigen::Isometry3d T_report_track_ = Eigen::Isometry3d::Identity();
+  double first_middle_ = 0.0;         // seconds from the first scan's stamp to its middle
+  bool reported_from_first_ = false;  // T_report_track_ is set
   Eigen::Isometry3d velocity_ = Eigen::Isometry3d::Identity();  // T_prev_cur of the last frame, per period
   double last_period_ = 0.1;                                    // seconds
 
@@ -45,6 +53,9 @@ class PointOdometry final : public OdometryPipeline {
   Eigen::Isometry3d T_world_target_ = Eigen::Isometry3d::Identity();
   std::deque<Keyframe> keyframes_;
   std::deque<double> recent_inlier_ratios_;
+  // Scan-to-model with deskew: the first scan as measured, until a motion is known to undistort it with. It is
+  // the first keyframe, and every frame up to a window of keyframes later registers to it.
+  std::optional<PointCloud> first_scan_;
   int failed_in_a_row_ = 0;
   bool restart_ = false;  // this frame restarts the track (kRestartAfterFailures)
 };

@@ -1,5 +1,6 @@
-// Deskewing with broken per-point times: a NaN, an infinity or 1e300 in one point's time leaves that point
-// as measured and every other point deskewed exactly as without it (it once turned the whole sweep to NaN).
+// Deskewing: to an instant `at` within the sweep, the middle of a sweep's times, and broken per-point times (a
+// NaN, an infinity or 1e300 in one point's time leaves that point as measured and every other point deskewed
+// exactly as without it; it once turned the whole sweep to NaN).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -47,6 +48,46 @@ TEST(Deskew, BrokenPointTimesLeaveThosePointsAndNothingElse) {
   }
   // The motion really moved the others: the test compares deskewed points, not untouched ones.
   EXPECT_GT(std::fabs(reference.points[150].x - clean.points[150].x), 0.05f);
+}
+
+Eigen::Isometry3d turning_motion() {
+  Eigen::Isometry3d motion = Eigen::Isometry3d::Identity();
+  motion.translation() = Eigen::Vector3d(1.0, 0.1, 0.0);
+  motion.linear() = Eigen::AngleAxisd(0.08, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  return motion;
+}
+
+TEST(Deskew, ToAnInstantOfTheSweepIsToTheStampMovedOnByThatMuchMotion) {
+  const Eigen::Isometry3d motion = turning_motion();
+  const PointCloud c = sweep(200);
+  const double at = c.time[100];
+  const PointCloud to_stamp = deskew(c, motion, 0.1), to_middle = deskew(c, motion, 0.1, at);
+  const Eigen::Isometry3d stamp_to_at = motion_over(motion, at, 0.1);
+  for (std::size_t i = 0; i < c.size(); i += 7) {
+    const Eigen::Vector3d expected =
+        stamp_to_at.inverse() * Eigen::Vector3d(to_stamp.points[i].x, to_stamp.points[i].y, to_stamp.points[i].z);
+    EXPECT_NEAR(to_middle.points[i].x, expected.x(), 1e-4) << i;
+    EXPECT_NEAR(to_middle.points[i].y, expected.y(), 1e-4) << i;
+    EXPECT_NEAR(to_middle.points[i].z, expected.z(), 1e-4) << i;
+  }
+  // The point measured at `at` stays where it was measured, up to the 1024 instants deskew evaluates the motion at
+  // (0.1 ms apart here, 1 mm at 10 m/s).
+  EXPECT_NEAR(to_middle.points[100].x, c.points[100].x, 1e-3);
+  EXPECT_NEAR(to_middle.points[100].y, c.points[100].y, 1e-3);
+  EXPECT_NEAR((motion_over(motion, 0.1, 0.1).matrix() - motion.matrix()).norm(), 0.0, 1e-12);
+  EXPECT_TRUE(motion_over(motion, 0.0, 0.1).isApprox(Eigen::Isometry3d::Identity()));
+}
+
+TEST(Deskew, TheSweepsMiddleIsHalfwayThroughItsUsableTimes) {
+  PointCloud c = sweep(200);  // times 0 .. 0.0995 s
+  EXPECT_NEAR(sweep_middle(c, 0.1), 0.04975, 1e-6);
+  c.points.push_back(Vec3f{1.0f, 0.0f, 0.0f});
+  c.time.push_back(std::numeric_limits<double>::quiet_NaN());
+  EXPECT_NEAR(sweep_middle(c, 0.1), 0.04975, 1e-6);
+  for (auto& t : c.time) t -= 0.1f;  // stamped at the sweep's end, as some drivers do
+  EXPECT_NEAR(sweep_middle(c, 0.1), 0.04975 - 0.1, 1e-6);
+  c.time.clear();
+  EXPECT_EQ(sweep_middle(c, 0.1), 0.0);
 }
 
 }  // namespace
