@@ -1,0 +1,61 @@
+#!/bin/bash
+# Deskew against the target (core/odometry/deskew.hpp): simulated HDL-32E drives at 10 Hz with motion distortion
+# and moving traffic, each point-wise method scan-to-scan and scan-to-model, with and without --deskew, beside
+# A-LOAM (the feature-wise method with the lowest RPE on these drives). A frame fails when its motion from the
+# previous frame is more than 0.2 m or 2 deg off the truth. One Markdown row per run (benchmarks/RESULTS.md).
+# Usage: deskew_drives.sh [CANYON_BINARY] [WORK_DIR] [FRAMES] [METHODS] [THREADS]
+set -euo pipefail
+canyon=${1:-build/bin/canyon}
+work=${2:-/tmp/canyon_deskew}
+frames=${3:-200}
+methods=${4:-gicp vgicp}
+threads=${5:-2}
+python=/usr/bin/python3
+mkdir -p "$work"
+echo "| preset | seed | method | target | deskew | RPE t mm | RPE r deg | APE m | worst frame m | failed frames | frame mean ms |"
+echo "|---|---|---|---|---|---|---|---|---|---|---|"
+row() {
+  $python - "$@" <<'PY'
+import json, sys
+import numpy as np
+seq, out, label = sys.argv[1], sys.argv[2], sys.argv[3]
+def poses(path):
+    p = np.loadtxt(path).reshape(-1, 3, 4)
+    T = np.tile(np.eye(4), (len(p), 1, 1))
+    T[:, :3, :] = p
+    return T
+g, e = poses(seq + '/groundtruth_kitti.txt'), poses(out + '/poses_kitti.txt')
+worst, failed = 0.0, 0
+for k in range(1, len(e)):
+    d = np.linalg.inv(np.linalg.inv(g[k - 1]) @ g[k]) @ (np.linalg.inv(e[k - 1]) @ e[k])
+    t = np.linalg.norm(d[:3, 3])
+    r = np.degrees(np.arccos(np.clip((np.trace(d[:3, :3]) - 1) / 2, -1, 1)))
+    worst = max(worst, t)
+    failed += t > 0.2 or r > 2
+s = json.load(open(out + '/summary.json'))
+a = s['accuracy']
+print('| %s | %.2f | %.4f | %.3f | %.3f | %d of %d | %.1f |' % (
+    label, 1000 * a['rpe_translation_m']['rmse'], a['rpe_rotation_deg']['rmse'], a['ape_translation_m']['rmse'],
+    worst, failed, len(e) - 1, s['time_ms']['total']['mean']))
+PY
+}
+for preset in canyon open; do
+  seed=4
+  seq=$work/$preset-$seed
+  [ -d "$seq" ] || "$canyon" simulate --preset $preset --frames "$frames" --seed $seed -o "$seq" > /dev/null
+  for m in $methods; do
+    for target in scan model; do
+      for deskew in off on; do
+        out=$work/runs/$preset-$seed/$m-$target-$deskew
+        extra=()
+        [ $target = model ] && extra+=(--scan-to-model)
+        [ $deskew = on ] && extra+=(--deskew)
+        "$canyon" odometry "$seq" --backend cpu --threads "$threads" --method "$m" "${extra[@]}" -o "$out" > /dev/null
+        row "$seq" "$out" "$preset | $seed | $m | $target | $deskew"
+      done
+    done
+  done
+  out=$work/runs/$preset-$seed/aloam
+  "$canyon" odometry "$seq" --backend cpu --threads "$threads" --method aloam -o "$out" > /dev/null
+  row "$seq" "$out" "$preset | $seed | aloam | its map | no (as A-LOAM)"
+done
