@@ -1,7 +1,7 @@
 // Deskew in the odometry on a 10 Hz HDL-32E drive with motion distortion and traffic (canyon preset, seed 4:
 // about 2 m/s at first, then accelerating). Undistorted to the scan's stamp, a sweep registered with a slightly
 // wrong motion is off by half the error, and against a local map of keyframes that error fed the next frame's
-// motion and grew into an oscillation: frames 0.2-1.5 m off within 20 frames. Undistorted to the middle of
+// motion and grew into an oscillation: frames 0.3-0.64 m off within 30 frames. Undistorted to the middle of
 // the sweep (core/odometry/deskew.hpp: sweep_middle) the error's mean vanishes and the track holds.
 #include <gtest/gtest.h>
 
@@ -28,8 +28,9 @@ std::vector<Frame> distorted_drive() {
   return out;
 }
 
-// The first two frames have no motion to undistort with yet (the first is registered as measured): they are
-// held to the start-up bound, the frames after them to the running one.
+// The first frames carry up to 5 cm of the traffic's pull, deskewed or not (11% of the points move there, and
+// robust kernels take off a few millimetres): the first two are held to a start-up bound, the rest to the
+// running one.
 constexpr std::size_t kStartUp = 3;
 
 struct Errors {
