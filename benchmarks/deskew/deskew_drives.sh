@@ -11,32 +11,21 @@ frames=${3:-200}
 methods=${4:-gicp vgicp}
 threads=${5:-2}
 python=/usr/bin/python3
+export PYTHONPATH="$(cd "$(dirname "$0")/../support" && pwd)${PYTHONPATH:+:$PYTHONPATH}"  # frame_errors.py
 mkdir -p "$work"
 echo "| preset | seed | method | target | deskew | RPE t mm | RPE r deg | APE m | worst frame m | failed frames | frame mean ms |"
 echo "|---|---|---|---|---|---|---|---|---|---|---|"
 row() {
   $python - "$@" <<'PY'
 import json, sys
-import numpy as np
+from frame_errors import frame_errors
 seq, out, label = sys.argv[1], sys.argv[2], sys.argv[3]
-def poses(path):
-    p = np.loadtxt(path).reshape(-1, 3, 4)
-    T = np.tile(np.eye(4), (len(p), 1, 1))
-    T[:, :3, :] = p
-    return T
-g, e = poses(seq + '/groundtruth_kitti.txt'), poses(out + '/poses_kitti.txt')
-worst, failed = 0.0, 0
-for k in range(1, len(e)):
-    d = np.linalg.inv(np.linalg.inv(g[k - 1]) @ g[k]) @ (np.linalg.inv(e[k - 1]) @ e[k])
-    t = np.linalg.norm(d[:3, 3])
-    r = np.degrees(np.arccos(np.clip((np.trace(d[:3, :3]) - 1) / 2, -1, 1)))
-    worst = max(worst, t)
-    failed += t > 0.2 or r > 2
+failed, compared, worst = frame_errors(seq, out)
 s = json.load(open(out + '/summary.json'))
 a = s['accuracy']
 print('| %s | %.2f | %.4f | %.3f | %.3f | %d of %d | %.1f |' % (
     label, 1000 * a['rpe_translation_m']['rmse'], a['rpe_rotation_deg']['rmse'], a['ape_translation_m']['rmse'],
-    worst, failed, len(e) - 1, s['time_ms']['total']['mean']))
+    worst, failed, compared, s['time_ms']['total']['mean']))
 PY
 }
 for preset in canyon open; do

@@ -18,6 +18,7 @@ recoveries=${6:-true false}
 config_extra=${7:-}
 tag=$(echo "$config_extra" | md5sum | cut -c1-8)  # runs with different configs keep apart
 python=/usr/bin/python3
+export PYTHONPATH="$(cd "$(dirname "$0")/../support" && pwd)${PYTHONPATH:+:$PYTHONPATH}"  # frame_errors.py
 mkdir -p "$work"
 echo "| preset | seed | method | target | recovery | failed frames | ok / degenerate / recovered / failed | APE rmse m | recovery median ms | frame mean ms |"
 echo "|---|---|---|---|---|---|---|---|---|---|"
@@ -38,23 +39,13 @@ for preset in open canyon; do
             -o "$out" > /dev/null
           $python - "$seq" "$out" "$preset" "$seed" "$m" "$target" "$recovery" <<'PY'
 import json, sys
-import numpy as np
+from frame_errors import frame_errors
 seq, out, preset, seed, method, target, recovery = sys.argv[1:8]
-def poses(path):
-    p = np.loadtxt(path).reshape(-1, 3, 4)
-    T = np.tile(np.eye(4), (len(p), 1, 1))
-    T[:, :3, :] = p
-    return T
-g, e = poses(seq + '/groundtruth_kitti.txt'), poses(out + '/poses_kitti.txt')
-failed = 0
-for k in range(1, len(e)):
-    d = np.linalg.inv(np.linalg.inv(g[k - 1]) @ g[k]) @ (np.linalg.inv(e[k - 1]) @ e[k])
-    angle = np.degrees(np.arccos(np.clip((np.trace(d[:3, :3]) - 1) / 2, -1, 1)))
-    failed += np.linalg.norm(d[:3, 3]) > 0.2 or angle > 2.0
+failed, compared, _ = frame_errors(seq, out)
 s = json.load(open(out + '/summary.json'))
 v, r = s['verdicts'], s['recovery']
 print('| %s | %s | %s | %s | %s | %d of %d | %d / %d / %d / %d | %.3f | %s | %.1f |' % (
-    preset, seed, method, target, 'on' if recovery == 'true' else 'off', failed, len(e) - 1, v['ok'],
+    preset, seed, method, target, 'on' if recovery == 'true' else 'off', failed, compared, v['ok'],
     v['degenerate'], v['recovered'], v['failed'], s['accuracy']['ape_translation_m']['rmse'],
     '%.1f (%d frames)' % (r['median_ms'], r['frames']) if r['frames'] else '-', s['time_ms']['total']['mean']))
 PY
