@@ -4,7 +4,7 @@
 //   - throughput of several pipelines at once (one backend per thread) on one GPU.
 // Settings are the odometry defaults (small_gicp's benchmark: leaf 0.25 m, k = 10, VGICP voxel 1 m,
 // max correspondence 1 m). Frames are played back and forth so each is registered to a neighbour.
-// Usage: bench_cuda [DATA_DIR] [--frames N] [--cpu-frames N] [--out FILE]
+// Usage: bench_cuda [DATA_DIR] [--frames N] [--cpu-frames N] [--methods a,b] [--out FILE]
 #include <omp.h>
 
 #include <algorithm>
@@ -202,13 +202,15 @@ int main(int argc, char** argv) {
   const char* env = std::getenv("CANYON_DATA");
   std::filesystem::path data = env ? env : "../shared/data";
   int frames = 300, cpu_frames = 40;
-  std::string out_path;
+  std::string out_path, only_methods;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--frames" && i + 1 < argc) {
       frames = std::atoi(argv[++i]);
     } else if (a == "--cpu-frames" && i + 1 < argc) {
       cpu_frames = std::atoi(argv[++i]);
+    } else if (a == "--methods" && i + 1 < argc) {
+      only_methods = "," + std::string(argv[++i]) + ",";
     } else if (a == "--out" && i + 1 < argc) {
       out_path = argv[++i];
     } else {
@@ -234,7 +236,8 @@ int main(int argc, char** argv) {
     report.line("|---|---|---|---|---|---|---|---|---|");
     std::vector<std::string> methods;
     for (const Method& m : registered_methods()) {
-      if (runs_on(m, "cuda")) methods.push_back(m.name);
+      const bool chosen = only_methods.empty() || only_methods.find("," + m.name + ",") != std::string::npos;
+      if (runs_on(m, "cuda") && chosen) methods.push_back(m.name);
     }
     for (const Dataset& d : sets) {
       for (const std::string& name : methods) {
