@@ -64,7 +64,7 @@ std::unique_ptr<BackendCloud> CpuBackend::downsample(const BackendCloud& cloud, 
 void CpuBackend::estimate_covariances(BackendCloud& cloud, const CovarianceParams& params) {
   auto* c = dynamic_cast<CpuCloud*>(&cloud);
   if (!c) throw BackendError("cpu backend: the cloud was made by another backend");
-  if (!c->tree) c->tree = std::make_shared<const KdTree>(c->cloud->points);
+  if (!c->tree) c->tree = std::make_shared<const KdTree>(c->cloud->points, threads_);
   cpu::estimate_covariances(*c->cloud, *c->tree, params, threads_);
 }
 
@@ -84,11 +84,11 @@ std::unique_ptr<BackendTarget> CpuBackend::build_target(const std::vector<Target
   // One cloud taken as it is (scan-to-scan odometry): share its points and the k-d tree of its covariances.
   if (parts.size() == 1 && is_identity(parts[0].T_target_part)) {
     const CpuCloud& c = as_cpu(*parts[0].cloud);
-    auto tree = c.tree ? c.tree : std::make_shared<const KdTree>(c.cloud->points);
+    auto tree = c.tree ? c.tree : std::make_shared<const KdTree>(c.cloud->points, threads_);
     return std::make_unique<CpuKdTreeTarget>(c.cloud, std::move(tree));
   }
   auto merged = std::make_shared<const PointCloud>(merge_parts(parts, covariances));
-  auto tree = std::make_shared<const KdTree>(merged->points);
+  auto tree = std::make_shared<const KdTree>(merged->points, threads_);
   return std::make_unique<CpuKdTreeTarget>(std::move(merged), std::move(tree));
 }
 

@@ -1,8 +1,11 @@
 #include "core/search/kdtree.hpp"
 
+#include <algorithm>
 #include <cstring>
 #include <limits>
 #include <nanoflann.hpp>
+#include <numeric>
+#include <utility>
 
 #include "core/math/distance.hpp"
 
@@ -83,26 +86,154 @@ class OrderedKnn {
   float* dist_;
 };
 
+// OrderedKnn seen from one part: the part's own indices become the cloud's.
+class PartResult {
+ public:
+  using DistanceType = float;
+  using IndexType = uint32_t;
+  PartResult(OrderedKnn& result, const uint32_t* cloud_index) : result_(result), cloud_index_(cloud_index) {}
+  std::size_t size() const { return result_.size(); }
+  bool full() const { return result_.full(); }
+  bool addPoint(float d, uint32_t i) { return result_.addPoint(d, cloud_index_ ? cloud_index_[i] : i); }
+  float worstDist() const { return result_.worstDist(); }
+
+ private:
+  OrderedKnn& result_;
+  const uint32_t* cloud_index_;
+};
+
+// Leaves of 10 points; the trees are built by buildIndex(), in parallel, and not already by their constructor.
+nanoflann::KDTreeSingleIndexAdaptorParams tree_params() {
+  return nanoflann::KDTreeSingleIndexAdaptorParams(10, nanoflann::KDTreeSingleIndexAdaptorFlags::SkipInitialBuildIndex);
+}
+
+// Parts of fewer points than this are not worth a tree of their own.
+constexpr std::size_t kMinPartPoints = 4096;
+constexpr int kMaxParts = 16;
+
 }  // namespace
 
-struct KdTree::Index {
+struct KdTree::Part {
+  std::vector<Vec3f> own;              // the part's points, when the cloud is cut
+  std::vector<uint32_t> cloud_index;   // their indices in the cloud (empty: the part is the whole cloud)
+  float lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
   PointsAdaptor adaptor;
   nanoflann::KDTreeSingleIndexAdaptor<CanyonL2, PointsAdaptor, 3, uint32_t> tree;
-  explicit Index(const std::vector<Vec3f>& pts)
-      : adaptor{pts}, tree(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(10)) {
-    tree.buildIndex();
+  explicit Part(const std::vector<Vec3f>& pts)
+      : adaptor{pts}, tree(3, adaptor, tree_params()) {}
+  Part(const std::vector<Vec3f>& cloud, const uint32_t* first, const uint32_t* last)
+      : own(cut(cloud, first, last)),
+        cloud_index(first, last),
+        adaptor{own},
+        tree(3, adaptor, tree_params()) {
+    for (int a = 0; a < 3; ++a) lo[a] = std::numeric_limits<float>::infinity(), hi[a] = -lo[a];
+    for (const Vec3f& p : own) {
+      const float c[3] = {p.x, p.y, p.z};
+      for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], c[a]), hi[a] = std::max(hi[a], c[a]);
+    }
+  }
+  static std::vector<Vec3f> cut(const std::vector<Vec3f>& cloud, const uint32_t* first, const uint32_t* last) {
+    std::vector<Vec3f> out;
+    out.reserve(std::size_t(last - first));
+    for (const uint32_t* i = first; i != last; ++i) out.push_back(cloud[*i]);
+    return out;
+  }
+  // A lower bound on the squared distance from q to any point of the part.
+  double gap_squared(const float q[3]) const {
+    double sum = 0.0;
+    for (int a = 0; a < 3; ++a) {
+      const double below = double(lo[a]) - q[a], above = double(q[a]) - hi[a];
+      const double gap = std::max({0.0, below, above});
+      sum += gap * gap;
+    }
+    return sum;
   }
 };
 
-KdTree::KdTree(const std::vector<Vec3f>& points) : points_(points), index_(std::make_unique<Index>(points)) {}
+namespace {
+
+float coordinate(Vec3f p, int axis) { return axis == 0 ? p.x : (axis == 1 ? p.y : p.z); }
+
+// Cuts [first, last) at the median of its widest axis until `parts` ranges remain; appends their ends.
+void cut_at_medians(const std::vector<Vec3f>& points, uint32_t* first, uint32_t* last, int parts,
+                    std::vector<uint32_t*>& ends) {
+  if (parts == 1) {
+    ends.push_back(last);
+    return;
+  }
+  float lo[3], hi[3];
+  for (int a = 0; a < 3; ++a) lo[a] = std::numeric_limits<float>::infinity(), hi[a] = -lo[a];
+  for (const uint32_t* i = first; i != last; ++i) {
+    for (int a = 0; a < 3; ++a) {
+      lo[a] = std::min(lo[a], coordinate(points[*i], a));
+      hi[a] = std::max(hi[a], coordinate(points[*i], a));
+    }
+  }
+  int axis = 0;
+  for (int a = 1; a < 3; ++a) {
+    if (hi[a] - lo[a] > hi[axis] - lo[axis]) axis = a;
+  }
+  uint32_t* middle = first + (last - first) / 2;
+  std::nth_element(first, middle, last,
+                   [&](uint32_t a, uint32_t b) { return coordinate(points[a], axis) < coordinate(points[b], axis); });
+  cut_at_medians(points, first, middle, parts / 2, ends);
+  cut_at_medians(points, middle, last, parts / 2, ends);
+}
+
+}  // namespace
+
+KdTree::KdTree(const std::vector<Vec3f>& points, int threads) : points_(points) {
+  int parts = 1;
+  while (parts * 2 <= std::min(threads, kMaxParts) && points.size() / std::size_t(parts * 2) >= kMinPartPoints) {
+    parts *= 2;
+  }
+  if (parts == 1) {
+    parts_.push_back(std::make_unique<Part>(points));
+    parts_[0]->tree.buildIndex();
+    return;
+  }
+  std::vector<uint32_t> order(points.size());
+  std::iota(order.begin(), order.end(), 0u);
+  std::vector<uint32_t*> ends;
+  cut_at_medians(points, order.data(), order.data() + order.size(), parts, ends);
+  const uint32_t* first = order.data();
+  for (uint32_t* end : ends) {
+    parts_.push_back(std::make_unique<Part>(points, first, end));
+    first = end;
+  }
+#pragma omp parallel for num_threads(parts) schedule(static, 1)
+  for (int p = 0; p < parts; ++p) parts_[std::size_t(p)]->tree.buildIndex();
+}
 
 KdTree::~KdTree() = default;
+
+// The parts nearest first; a part is skipped once its box lies beyond the current k-th best. The float
+// distance of a point differs from the exact one by under 1e-6 relative, so the margin keeps every point
+// that could still enter the result.
+template <typename Result>
+void KdTree::search(Vec3f query, Result& result) const {
+  const float q[3] = {query.x, query.y, query.z};
+  const nanoflann::SearchParams params(32, 0.0f, false);
+  if (parts_.size() == 1) {
+    parts_[0]->tree.findNeighbors(result, q, params);
+    return;
+  }
+  std::pair<double, int> order[kMaxParts];
+  const int n = int(parts_.size());
+  for (int p = 0; p < n; ++p) order[p] = {parts_[std::size_t(p)]->gap_squared(q), p};
+  std::sort(order, order + n);
+  for (int i = 0; i < n; ++i) {
+    if (order[i].first * (1.0 - 1e-6) >= double(result.worstDist())) break;
+    const Part& part = *parts_[std::size_t(order[i].second)];
+    PartResult r(result, part.cloud_index.data());
+    part.tree.findNeighbors(r, q, params);
+  }
+}
 
 int KdTree::knn(Vec3f query, int k, uint32_t* indices, float* squared_distances) const {
   if (k <= 0 || points_.empty()) return 0;
   OrderedKnn result(k, indices, squared_distances);
-  const float q[3] = {query.x, query.y, query.z};
-  index_->tree.findNeighbors(result, q, nanoflann::SearchParams(32, 0.0f, false));
+  search(query, result);
   return int(result.size());
 }
 
@@ -111,8 +242,7 @@ bool KdTree::nearest(Vec3f query, float max_squared_distance, uint32_t& index, f
   // Seeding the search with the distance limit prunes every branch beyond it.
   OrderedKnn result(1, &index, &squared_distance);
   result.set_limit(max_squared_distance);
-  const float q[3] = {query.x, query.y, query.z};
-  index_->tree.findNeighbors(result, q, nanoflann::SearchParams(32, 0.0f, false));
+  search(query, result);
   return result.size() == 1 && squared_distance <= max_squared_distance;
 }
 

@@ -1,0 +1,1 @@
+canyon_test(test_kdtree test_kdtree.cpp)
