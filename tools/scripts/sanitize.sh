@@ -37,10 +37,10 @@ if [[ " $steps " == *" asan "* ]]; then
 fi
 
 if [[ " $steps " == *" tsan "* ]]; then
-  # Every method on the OpenMP backend, and the range image's parallel loops. ICP, and NDT on exact ranges, miss
-  # their accuracy bounds in this clang build, identically on one thread and two (not a race; the GCC builds pass):
-  # left out here until that is understood.
-  tsan_tests=(test_synthetic_registration test_range_image)
+  # Every method on the OpenMP backend, the range image's loops and the k-d tree's parallel build of its parts.
+  # ICP, and NDT on exact ranges, miss their accuracy bounds in this clang build, identically on one thread and
+  # two (not a race; the GCC builds pass): left out here until that is understood.
+  tsan_tests=(test_synthetic_registration test_range_image test_kdtree)
   cmake -S "$root" -B "$root/build-tsan" "${common[@]}" -DCMAKE_CXX_COMPILER=clang++ -DCANYON_SANITIZE=thread >/dev/null
   cmake --build "$root/build-tsan" --parallel "$(nproc)" --target "${tsan_tests[@]}"
   for t in "${tsan_tests[@]}"; do
