@@ -37,7 +37,8 @@ if [[ " $steps " == *" asan "* ]]; then
 fi
 
 if [[ " $steps " == *" tsan "* ]]; then
-  # Every method on the OpenMP backend, the range image's loops and the k-d tree's parallel build of its parts.
+  # Every method on the OpenMP backend, the range image, and the k-d tree's parallel build of its parts. (The
+  # range image's `omp parallel for` loops run serially: of core, only kdtree.cpp is compiled with OpenMP.)
   # ICP, and NDT on exact ranges, miss their accuracy bounds in this clang build, identically on one thread and
   # two (not a race; the GCC builds pass): left out here until that is understood.
   tsan_tests=(test_synthetic_registration test_range_image test_kdtree)
