@@ -86,7 +86,7 @@ class OrderedKnn {
   float* dist_;
 };
 
-// OrderedKnn seen from one part: the part's own indices become the cloud's.
+// OrderedKnn seen from one part of a cut cloud: the part's own indices become the cloud's.
 class PartResult {
  public:
   using DistanceType = float;
@@ -94,7 +94,7 @@ class PartResult {
   PartResult(OrderedKnn& result, const uint32_t* cloud_index) : result_(result), cloud_index_(cloud_index) {}
   std::size_t size() const { return result_.size(); }
   bool full() const { return result_.full(); }
-  bool addPoint(float d, uint32_t i) { return result_.addPoint(d, cloud_index_ ? cloud_index_[i] : i); }
+  bool addPoint(float d, uint32_t i) { return result_.addPoint(d, cloud_index_[i]); }
   float worstDist() const { return result_.worstDist(); }
 
  private:
@@ -111,12 +111,25 @@ nanoflann::KDTreeSingleIndexAdaptorParams tree_params() {
 constexpr std::size_t kMinPartPoints = 4096;
 constexpr int kMaxParts = 16;
 
+float coordinate(Vec3f p, int axis) { return axis == 0 ? p.x : (axis == 1 ? p.y : p.z); }
+
+// The bounding box of some points.
+struct Box {
+  float lo[3], hi[3];
+  Box() {
+    for (int a = 0; a < 3; ++a) lo[a] = std::numeric_limits<float>::infinity(), hi[a] = -lo[a];
+  }
+  void add(Vec3f p) {
+    for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], coordinate(p, a)), hi[a] = std::max(hi[a], coordinate(p, a));
+  }
+};
+
 }  // namespace
 
 struct KdTree::Part {
   std::vector<Vec3f> own;              // the part's points, when the cloud is cut
   std::vector<uint32_t> cloud_index;   // their indices in the cloud (empty: the part is the whole cloud)
-  float lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
+  Box box;                             // of `own`
   PointsAdaptor adaptor;
   nanoflann::KDTreeSingleIndexAdaptor<CanyonL2, PointsAdaptor, 3, uint32_t> tree;
   explicit Part(const std::vector<Vec3f>& pts)
@@ -126,11 +139,7 @@ struct KdTree::Part {
         cloud_index(first, last),
         adaptor{own},
         tree(3, adaptor, tree_params()) {
-    for (int a = 0; a < 3; ++a) lo[a] = std::numeric_limits<float>::infinity(), hi[a] = -lo[a];
-    for (const Vec3f& p : own) {
-      const float c[3] = {p.x, p.y, p.z};
-      for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], c[a]), hi[a] = std::max(hi[a], c[a]);
-    }
+    for (const Vec3f& p : own) box.add(p);
   }
   static std::vector<Vec3f> cut(const std::vector<Vec3f>& cloud, const uint32_t* first, const uint32_t* last) {
     std::vector<Vec3f> out;
@@ -142,7 +151,7 @@ struct KdTree::Part {
   double gap_squared(const float q[3]) const {
     double sum = 0.0;
     for (int a = 0; a < 3; ++a) {
-      const double below = double(lo[a]) - q[a], above = double(q[a]) - hi[a];
+      const double below = double(box.lo[a]) - q[a], above = double(q[a]) - box.hi[a];
       const double gap = std::max({0.0, below, above});
       sum += gap * gap;
     }
@@ -152,8 +161,6 @@ struct KdTree::Part {
 
 namespace {
 
-float coordinate(Vec3f p, int axis) { return axis == 0 ? p.x : (axis == 1 ? p.y : p.z); }
-
 // Cuts [first, last) at the median of its widest axis until `parts` ranges remain; appends their ends.
 void cut_at_medians(const std::vector<Vec3f>& points, uint32_t* first, uint32_t* last, int parts,
                     std::vector<uint32_t*>& ends) {
@@ -161,17 +168,11 @@ void cut_at_medians(const std::vector<Vec3f>& points, uint32_t* first, uint32_t*
     ends.push_back(last);
     return;
   }
-  float lo[3], hi[3];
-  for (int a = 0; a < 3; ++a) lo[a] = std::numeric_limits<float>::infinity(), hi[a] = -lo[a];
-  for (const uint32_t* i = first; i != last; ++i) {
-    for (int a = 0; a < 3; ++a) {
-      lo[a] = std::min(lo[a], coordinate(points[*i], a));
-      hi[a] = std::max(hi[a], coordinate(points[*i], a));
-    }
-  }
+  Box box;
+  for (const uint32_t* i = first; i != last; ++i) box.add(points[*i]);
   int axis = 0;
   for (int a = 1; a < 3; ++a) {
-    if (hi[a] - lo[a] > hi[axis] - lo[axis]) axis = a;
+    if (box.hi[a] - box.lo[a] > box.hi[axis] - box.lo[axis]) axis = a;
   }
   uint32_t* middle = first + (last - first) / 2;
   std::nth_element(first, middle, last,
