@@ -23,6 +23,7 @@ set_target_properties(canyon_core PROPERTIES OUTPUT_NAME canyon_core)
 target_compile_definitions(canyon_core PUBLIC EIGEN_MAX_ALIGN_BYTES=16 EIGEN_MALLOC_ALREADY_ALIGNED=1)
 
 # Each concern adds its own sources.
+add_subdirectory(parallel)
 add_subdirectory(registration)
 add_subdirectory(search)
 add_subdirectory(features)

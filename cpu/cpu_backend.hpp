@@ -10,6 +10,7 @@ class CpuBackend final : public Backend {
   explicit CpuBackend(int threads = 0);
   std::string name() const override { return "cpu"; }
   int threads() const { return threads_; }
+  int host_threads() const override { return threads_; }
 
   std::unique_ptr<BackendCloud> upload(const PointCloud& cloud) override;
   PointCloud download(const BackendCloud& cloud) override;

@@ -14,6 +14,7 @@ endfunction()
 
 add_subdirectory(support)
 add_subdirectory(math)
+add_subdirectory(parallel)
 add_subdirectory(search)
 add_subdirectory(io)
 add_subdirectory(eval)

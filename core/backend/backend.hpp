@@ -118,6 +118,10 @@ class Backend {
   virtual LinearSystem6 linearize(const BackendTarget& target, const BackendCloud& source,
                                   const Rigidf& T_target_source, const CorrespondenceParams& params) = 0;
 
+  // How many host threads core's own host-side work may use for this backend (core/parallel/host_tasks.hpp):
+  // the feature front ends and the k-d trees they search.
+  virtual int host_threads() const { return 1; }
+
   // Feature-wise methods. The defaults throw BackendError: a backend that runs them overrides both.
   // factors[i] = matcher.match(i, pose) for every feature.
   virtual void match_features(const FeatureMatcher& matcher, const SweepPose& pose, std::vector<FeatureFactor>& factors);

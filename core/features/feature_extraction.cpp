@@ -5,9 +5,11 @@
 #include <cstdint>
 #include <cstring>
 #include <functional>
+#include <numeric>
 #include <utility>
 
 #include "core/features/leaf_grid.hpp"
+#include "core/parallel/host_tasks.hpp"
 #include "core/types/error.hpp"
 
 namespace canyon::features {
@@ -286,9 +288,30 @@ float curvature(const std::vector<Vec3f>& points, std::size_t i) {
   return curvature_at(points.data(), i);
 }
 
-FeatureSet extract_features(const ScanLines& lines, const ExtractionParams& params, ExtractionReport* report) {
+namespace {
+
+void append(FeatureCloud& to, const FeatureCloud& from) {
+  to.points.insert(to.points.end(), from.points.begin(), from.points.end());
+  to.ring.insert(to.ring.end(), from.ring.begin(), from.ring.end());
+  to.s.insert(to.s.end(), from.s.begin(), from.s.end());
+}
+
+// Room for every feature of `points` points on `rings` rings up front: the quotas bound the edges and flats; the
+// less-flat points are most of the cloud, and about a fifth of it after a 0.2 m grid.
+void reserve(FeatureSet& out, std::size_t points, std::size_t rings, const ExtractionParams& params) {
+  const std::size_t regions = rings * std::size_t(params.regions);
+  const std::size_t most = params.surfaces_are_the_rest ? points : 0;
+  reserve(out.sharp, std::max(std::min(points, regions * std::size_t(params.sharp)), most / 8));
+  reserve(out.less_sharp, std::max(std::min(points, regions * std::size_t(params.less_sharp)), most / 8));
+  reserve(out.flat, std::max(std::min(points, regions * std::size_t(params.flat)), most));
+  reserve(out.less_flat, params.less_flat_leaf > 0.0f ? points / 4 : points);
+}
+
+}  // namespace
+
+FeatureSet extract_features(const ScanLines& lines, const ExtractionParams& params, ExtractionReport* report,
+                            int threads) {
   check_input(lines, params);
-  FeatureSet out;
   const std::size_t rings = lines.begin.size();
   if (report) {
     *report = ExtractionReport{};
@@ -296,28 +319,39 @@ FeatureSet extract_features(const ScanLines& lines, const ExtractionParams& para
                     &report->ring_less_flat})
       v->assign(rings, 0);
   }
-  // Room for every feature up front: the quotas bound the edges and flats; the less-flat points are most of the
-  // cloud, and about a fifth of it after a 0.2 m grid.
-  const std::size_t n = lines.size(), regions = rings * std::size_t(params.regions);
-  const std::size_t most = params.surfaces_are_the_rest ? n : 0;
-  reserve(out.sharp, std::max(std::min(n, regions * std::size_t(params.sharp)), most / 8));
-  reserve(out.less_sharp, std::max(std::min(n, regions * std::size_t(params.less_sharp)), most / 8));
-  reserve(out.flat, std::max(std::min(n, regions * std::size_t(params.flat)), most));
-  reserve(out.less_flat, params.less_flat_leaf > 0.0f ? n / 4 : n);
-  Extractor extractor(lines, params, out);
-  std::size_t masked = 0;
-  for (std::size_t r = 0; r < rings; ++r) {
-    const std::size_t before[4] = {out.sharp.size(), out.less_sharp.size(), out.flat.size(), out.less_flat.size()};
-    masked += extractor.ring(lines.begin[r], lines.end[r]);
-    if (report) {
-      report->ring_points[r] = lines.end[r] - lines.begin[r];
-      report->ring_sharp[r] = out.sharp.size() - before[0];
-      report->ring_less_sharp[r] = out.less_sharp.size() - before[1];
-      report->ring_flat[r] = out.flat.size() - before[2];
-      report->ring_less_flat[r] = out.less_flat.size() - before[3];
+  // Rings are independent: contiguous blocks of them are extracted side by side (a few blocks a thread, as
+  // rings differ in length), each into its own set, and the sets joined in ring order as one pass would
+  // write them.
+  const std::size_t blocks = threads > 1 ? std::min(rings, 4 * std::size_t(threads)) : 1;
+  std::vector<FeatureSet> sets(blocks);
+  std::vector<std::size_t> masked(blocks, 0);
+  run_tasks(blocks, threads, [&](std::size_t k) {
+    const Block rb = block(rings, blocks, k);
+    FeatureSet& out = sets[k];
+    reserve(out, rb.end > rb.begin ? lines.end[rb.end - 1] - lines.begin[rb.begin] : 0, rb.end - rb.begin, params);
+    Extractor extractor(lines, params, out);
+    for (std::size_t r = rb.begin; r < rb.end; ++r) {
+      const std::size_t before[4] = {out.sharp.size(), out.less_sharp.size(), out.flat.size(), out.less_flat.size()};
+      masked[k] += extractor.ring(lines.begin[r], lines.end[r]);
+      if (report) {
+        report->ring_points[r] = lines.end[r] - lines.begin[r];
+        report->ring_sharp[r] = out.sharp.size() - before[0];
+        report->ring_less_sharp[r] = out.less_sharp.size() - before[1];
+        report->ring_flat[r] = out.flat.size() - before[2];
+        report->ring_less_flat[r] = out.less_flat.size() - before[3];
+      }
     }
+  });
+  if (report) report->masked = std::accumulate(masked.begin(), masked.end(), std::size_t(0));
+  if (blocks == 1) return std::move(sets[0]);
+  FeatureSet out;
+  reserve(out, lines.size(), rings, params);
+  for (const FeatureSet& set : sets) {
+    append(out.sharp, set.sharp);
+    append(out.less_sharp, set.less_sharp);
+    append(out.flat, set.flat);
+    append(out.less_flat, set.less_flat);
   }
-  if (report) report->masked = masked;
   return out;
 }
 

@@ -61,7 +61,9 @@ struct ExtractionReport {
   std::size_t masked = 0;  // points masked by B.3 before selection
 };
 
-FeatureSet extract_features(const ScanLines& lines, const ExtractionParams& params, ExtractionReport* report = nullptr);
+// The rings are extracted on up to `threads` threads; the result is the same for any count.
+FeatureSet extract_features(const ScanLines& lines, const ExtractionParams& params, ExtractionReport* report = nullptr,
+                            int threads = 1);
 
 // B.1: || sum_{j=1..5} (p[i+j] + p[i-j]) - 10 p[i] ||^2, i.e. over the 10 neighbours of p[i] in `points`.
 // The caller guarantees 5 <= i < points.size() - 5.

@@ -26,9 +26,9 @@ std::size_t forward_bound(const ScanMatchParams& p, std::size_t queries, std::si
 
 }  // namespace
 
-ScanReference::ScanReference(FeatureCloud cloud)
+ScanReference::ScanReference(FeatureCloud cloud, int threads)
     : cloud_(std::make_unique<FeatureCloud>(std::move(cloud))),
-      tree_(cloud_->empty() ? nullptr : std::make_unique<KdTree>(cloud_->points)) {}
+      tree_(cloud_->empty() ? nullptr : std::make_unique<KdTree>(cloud_->points, threads)) {}
 
 ScanMatcher::ScanMatcher(FeatureFactorKind kind, const FeatureCloud& queries, const ScanReference& reference,
                          const ScanMatchParams& params)
@@ -153,9 +153,9 @@ bool fit_map_plane(const Vec3f* points, int n, const MapMatchParams& params, Vec
   return true;
 }
 
-CloudNeighbors::CloudNeighbors(std::vector<Vec3f> points)
+CloudNeighbors::CloudNeighbors(std::vector<Vec3f> points, int threads)
     : points_(std::make_unique<std::vector<Vec3f>>(std::move(points))),
-      tree_(points_->empty() ? nullptr : std::make_unique<KdTree>(*points_)) {}
+      tree_(points_->empty() ? nullptr : std::make_unique<KdTree>(*points_, threads)) {}
 
 int CloudNeighbors::nearest(Vec3f q, int k, float max_squared_distance, Vec3f* points, float* squared_distances) const {
   if (!tree_) return 0;

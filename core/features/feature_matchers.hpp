@@ -18,10 +18,11 @@
 
 namespace canyon::features {
 
-// A previous frame's feature cloud, kept with its k-d tree for scan-to-scan matching.
+// A previous frame's feature cloud, kept with its k-d tree (built on up to `threads` threads) for
+// scan-to-scan matching.
 class ScanReference {
  public:
-  explicit ScanReference(FeatureCloud cloud);
+  ScanReference(FeatureCloud cloud, int threads);
   const FeatureCloud& cloud() const { return *cloud_; }
   const KdTree& tree() const { return *tree_; }  // only when size() > 0
   std::size_t size() const { return cloud_->size(); }
@@ -92,7 +93,7 @@ class FeatureMapNeighbors final : public MapNeighbors {
 
 class CloudNeighbors final : public MapNeighbors {
  public:
-  explicit CloudNeighbors(std::vector<Vec3f> points);
+  CloudNeighbors(std::vector<Vec3f> points, int threads);  // the tree is built on up to `threads` threads
   int nearest(Vec3f q, int k, float max_squared_distance, Vec3f* points, float* squared_distances) const override;
   std::size_t size() const override { return points_->size(); }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/parallel/host_tasks.hpp"
 #include "core/types/error.hpp"
 
 namespace canyon::features {
@@ -39,7 +40,9 @@ void check_params(const ScanLineParams& params) {
 
 // A.2: the relative time of each point from its azimuth. The points are visited in input order and only those
 // that got a ring update halfPassed, as in [LV]/[AL] where the ring test `continue`s before the azimuth.
-// Floats with double constants, as the originals compute it.
+// Floats with double constants, as the originals compute it. halfPassed turns true once, at the first point
+// whose orientation passes start + pi; so each point's time follows from its own orientation and whether that
+// point came after the turn, and the orientations (the atan2, the cost) can be computed on several threads.
 class AzimuthClock {
  public:
   AzimuthClock(const Vec3f& first, const Vec3f& last) {
@@ -51,15 +54,15 @@ class AzimuthClock {
       end_ += 2 * kPi;
   }
 
-  float operator()(const Vec3f& p) {
-    float ori = -std::atan2(p.y, p.x);
-    // The two branches are if/else in the originals: the point that sets halfPassed is not shifted by 2 pi.
-    if (!half_passed_) {
-      if (ori < start_ - kPi / 2)
-        ori += 2 * kPi;
-      else if (ori > start_ + kPi * 3 / 2)
-        ori -= 2 * kPi;
-      if (ori - start_ > kPi) half_passed_ = true;
+  static float orientation(const Vec3f& p) { return -std::atan2(p.y, p.x); }
+
+  // Whether the point of orientation `ori` sets halfPassed, when it is not yet set.
+  bool turns(float ori) const { return before_turn(ori) - start_ > kPi; }
+
+  // The two branches are if/else in the originals: the point that sets halfPassed is not shifted by 2 pi.
+  float operator()(float ori, bool half_passed) const {
+    if (!half_passed) {
+      ori = before_turn(ori);
     } else {
       ori += 2 * kPi;
       if (ori < end_ - kPi * 3 / 2)
@@ -72,8 +75,15 @@ class AzimuthClock {
   }
 
  private:
+  float before_turn(float ori) const {
+    if (ori < start_ - kPi / 2)
+      ori += 2 * kPi;
+    else if (ori > start_ + kPi * 3 / 2)
+      ori -= 2 * kPi;
+    return ori;
+  }
+
   float start_ = 0.0f, end_ = 0.0f;
-  bool half_passed_ = false;
 };
 
 // lio-mapping's PointToRing: a = 2 pi - atan2(y, x) wrapped into [0, 2 pi), s = (a - a_first) / 2 pi, also
@@ -123,7 +133,7 @@ int ring_for_elevation(float elevation_deg, RingFormula formula, const LidarFan&
   return int(x);
 }
 
-ScanLines make_scan_lines(const PointCloud& scan, const ScanLineParams& params) {
+ScanLines make_scan_lines(const PointCloud& scan, const ScanLineParams& params, int threads) {
   check_params(params);
   const bool ring_field = params.use_ring_field && scan.has_ring();
   const bool time_field = params.use_time_field && scan.has_time();
@@ -156,29 +166,57 @@ ScanLines make_scan_lines(const PointCloud& scan, const ScanLineParams& params) 
   const bool azimuth = !time_field && params.time_rule == TimeRule::kAzimuth;
   const bool full_turn = !time_field && params.time_rule == TimeRule::kFullTurn;
   AzimuthClock clock(scan.points[first], scan.points[last]);
-  const FullTurnClock turn(scan.points[first]);
+  const FullTurnClock turn_clock(scan.points[first]);
 
-  // Two passes in input order: the ring of every point (kNoRing when dropped) and the ring sizes, then the
-  // times and a stable scatter by ring. Only the rings are kept in between.
+  // Two passes over blocks of the input, side by side: the ring of every point (kNoRing when dropped), the
+  // ring sizes per block and, for the azimuth clock, the orientations; then the times and a stable scatter by
+  // ring, each block writing from its own offset in every ring.
   constexpr uint16_t kNoRing = 0xFFFF;
+  constexpr std::size_t kBlockPoints = 8192;
+  const std::size_t span = last + 1 - first;
+  const std::size_t blocks = threads > 1 ? std::max<std::size_t>(1, std::min<std::size_t>(span / kBlockPoints,
+                                                                                        8 * std::size_t(threads)))
+                                         : 1;
+  const auto block_of = [&](std::size_t k) {
+    const Block b = block(span, blocks, k);
+    return Block{first + b.begin, first + b.end};
+  };
   std::vector<uint16_t> ring_of(n, kNoRing);
-  std::vector<std::size_t> size(std::size_t(rings), 0);
-  for (std::size_t i = first; i <= last; ++i) {
-    const Vec3f& p = scan.points[i];
-    if (!valid(i)) continue;
-    const int r = ring_field ? int(scan.ring[i])
-                             : ring_for_elevation(elevation_deg(p), params.ring_formula, params.fan);
-    if (r < 0) continue;
-    ring_of[i] = uint16_t(r);
-    ++size[std::size_t(r)];
-  }
+  std::vector<float> orientation(azimuth ? n : 0);
+  std::vector<std::size_t> count(blocks * std::size_t(rings), 0);  // count[k * rings + r]
+  constexpr std::size_t kNoTurn = ~std::size_t(0);
+  std::vector<std::size_t> turn_at(blocks, kNoTurn);  // the block's first point that would set halfPassed
+  run_tasks(blocks, threads, [&](std::size_t k) {
+    const Block b = block_of(k);
+    std::size_t* size = count.data() + k * std::size_t(rings);
+    for (std::size_t i = b.begin; i < b.end; ++i) {
+      const Vec3f& p = scan.points[i];
+      if (!valid(i)) continue;
+      const int r = ring_field ? int(scan.ring[i])
+                               : ring_for_elevation(elevation_deg(p), params.ring_formula, params.fan);
+      if (r < 0) continue;
+      ring_of[i] = uint16_t(r);
+      ++size[r];
+      if (azimuth) {
+        orientation[i] = AzimuthClock::orientation(p);
+        if (turn_at[k] == kNoTurn && clock.turns(orientation[i])) turn_at[k] = i;
+      }
+    }
+  });
+  const std::size_t turn = *std::min_element(turn_at.begin(), turn_at.end());
+
   ScanLines lines;
   lines.begin.resize(std::size_t(rings));
   lines.end.resize(std::size_t(rings));
+  std::vector<std::size_t> offset(count.size());  // where block k's points of ring r go
   std::size_t kept = 0;
-  for (std::size_t r = 0; r < size.size(); ++r) {
-    lines.begin[r] = lines.end[r] = kept;  // end is the fill cursor until the scatter is done
-    kept += size[r];
+  for (std::size_t r = 0; r < std::size_t(rings); ++r) {
+    lines.begin[r] = kept;
+    for (std::size_t k = 0; k < blocks; ++k) {
+      offset[k * std::size_t(rings) + r] = kept;
+      kept += count[k * std::size_t(rings) + r];
+    }
+    lines.end[r] = kept;
   }
   lines.dropped = n - kept;
   if (kept == 0)
@@ -187,17 +225,21 @@ ScanLines make_scan_lines(const PointCloud& scan, const ScanLineParams& params) 
   lines.points.resize(kept);
   lines.ring.resize(kept);
   lines.s.resize(kept);
-  for (std::size_t i = first; i <= last; ++i) {
-    const uint16_t r = ring_of[i];
-    if (r == kNoRing) continue;
-    const std::size_t at = lines.end[r]++;
-    lines.points[at] = scan.points[i];
-    lines.ring[at] = r;
-    lines.s[at] = time_field ? field_time(scan.time[i], params.scan_period)
-                  : azimuth  ? clock(scan.points[i])
-                  : full_turn ? turn(scan.points[i])
-                             : 1.0f;
-  }
+  run_tasks(blocks, threads, [&](std::size_t k) {
+    const Block b = block_of(k);
+    std::size_t* at = offset.data() + k * std::size_t(rings);
+    for (std::size_t i = b.begin; i < b.end; ++i) {
+      const uint16_t r = ring_of[i];
+      if (r == kNoRing) continue;
+      const std::size_t j = at[r]++;
+      lines.points[j] = scan.points[i];
+      lines.ring[j] = r;
+      lines.s[j] = time_field ? field_time(scan.time[i], params.scan_period)
+                   : azimuth  ? clock(orientation[i], turn != kNoTurn && i > turn)
+                   : full_turn ? turn_clock(scan.points[i])
+                              : 1.0f;
+    }
+  });
   return lines;
 }
 

@@ -65,6 +65,7 @@ int ring_for_elevation(float elevation_deg, RingFormula formula, const LidarFan&
 
 // Throws InputError (without a file name; the caller adds it) when no ring can be derived: a `ring` field
 // with values >= 1024, or no point left after the range filter.
-ScanLines make_scan_lines(const PointCloud& scan, const ScanLineParams& params);
+// The points are placed on up to `threads` threads; the result is the same for any count.
+ScanLines make_scan_lines(const PointCloud& scan, const ScanLineParams& params, int threads = 1);
 
 }  // namespace canyon::features

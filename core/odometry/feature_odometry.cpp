@@ -123,9 +123,9 @@ RegistrationResult FeatureOdometry::scan_to_map(const std::vector<Vec3f>& corner
     std::vector<Vec3f> local_corners, local_surfaces;
     keyframes_.local_map(guess.translation(), local_corners, local_surfaces);
     map_corners = std::make_unique<features::CloudNeighbors>(
-        voxel_centroids(backend_, local_corners, variant_.map.corner_leaf));
+        voxel_centroids(backend_, local_corners, variant_.map.corner_leaf), backend_.host_threads());
     map_surfaces = std::make_unique<features::CloudNeighbors>(
-        voxel_centroids(backend_, local_surfaces, variant_.map.surface_leaf));
+        voxel_centroids(backend_, local_surfaces, variant_.map.surface_leaf), backend_.host_threads());
   } else {
     map_.set_window(guess);
     map_corners = std::make_unique<features::FeatureMapNeighbors>(map_, FeatureClass::kCorner);
@@ -169,10 +169,10 @@ void FeatureOdometry::extract(const PointCloud& scan, features::FeatureSet& f, s
     if (f.sharp.empty() && f.flat.empty()) throw InputError("the segmented scan has no edge and no ground point");
     return;
   }
-  const features::ScanLines lines = features::make_scan_lines(scan, variant_.lines);
+  const features::ScanLines lines = features::make_scan_lines(scan, variant_.lines, backend_.host_threads());
   r.points = lines.size();
   r.times.preprocess = stage.lap();
-  f = features::extract_features(lines, variant_.extraction);
+  f = features::extract_features(lines, variant_.extraction, nullptr, backend_.host_threads());
   outliers.clear();
   r.times.features = stage.lap();
 }
@@ -254,8 +254,8 @@ FrameResult FeatureOdometry::add_frame(const PointCloud& scan, double stamp) {
     move_to_end(f.less_flat, odometry.T_start_end);
   }
   if (variant_.scan_to_scan) {
-    last_corners_ = std::make_unique<features::ScanReference>(f.less_sharp);
-    last_surfaces_ = std::make_unique<features::ScanReference>(f.less_flat);
+    last_corners_ = std::make_unique<features::ScanReference>(f.less_sharp, backend_.host_threads());
+    last_surfaces_ = std::make_unique<features::ScanReference>(f.less_flat, backend_.host_threads());
   }
   reference_at_end_ = variant_.deskew && !first;
   r.times.optimize = stage.lap();

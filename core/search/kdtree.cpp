@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "core/math/distance.hpp"
+#include "core/parallel/host_tasks.hpp"
 
 namespace canyon {
 namespace {
@@ -202,8 +203,7 @@ KdTree::KdTree(const std::vector<Vec3f>& points, int threads) : points_(points) 
     parts_.push_back(std::make_unique<Part>(points, first, end));
     first = end;
   }
-#pragma omp parallel for num_threads(parts) schedule(static, 1)
-  for (int p = 0; p < parts; ++p) parts_[std::size_t(p)]->tree.buildIndex();
+  run_tasks(parts_.size(), parts, [&](std::size_t p) { parts_[p]->tree.buildIndex(); });
 }
 
 KdTree::~KdTree() = default;

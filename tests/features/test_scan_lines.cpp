@@ -2,7 +2,10 @@
 // azimuth clock of A.2 on a clockwise sweep, point times, the range filter and the ring grouping.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <vector>
 #include <limits>
 #include <set>
 
@@ -201,6 +204,59 @@ TEST(ScanLines, AzimuthClockRunsOverTheSweep) {
         // Uniform turning: s follows the column within float precision.
         ASSERT_NEAR(lines.s[i], float(i - b) / float(columns - 1), 2e-4f) << "start " << start;
       }
+    }
+  }
+}
+
+// A.2's loop as loam_velodyne and A-LOAM write it, one point after another in input order, against
+// make_scan_lines (which finds the half-turn first and then times the points on several threads), on a
+// sweep whose azimuths jitter back and forth, so that the wrap-arounds of both branches and the point that
+// sets halfPassed (not shifted by 2 pi) all occur.
+TEST(ScanLines, AzimuthClockMatchesTheOriginalLoop) {
+  const double pi = M_PI;
+  PointCloud sweep = hdl32e_sweep(1200, 2.0f);
+  uint32_t state = 12345;
+  for (Vec3f& p : sweep.points) {
+    state = state * 1664525u + 1013904223u;
+    const float jitter = 0.6f * (float(state >> 8) / float(1 << 24) - 0.5f);  // +-0.3 rad
+    const float c = std::cos(jitter), s = std::sin(jitter);
+    p = {c * p.x - s * p.y, s * p.x + c * p.y, p.z};
+  }
+  // The last point 0.8 pi past the first one's azimuth (a sweep of 1.4 turns): then the point that sets
+  // halfPassed gets another time in the first branch than it would in the second.
+  const Vec3f first = sweep.points.front();
+  const float start = -std::atan2(first.y, first.x);
+  sweep.points.back() = at(13.1f, kHdl32e[31], -(start + 0.8f * float(pi)));
+  const Vec3f last = sweep.points.back();
+  float end = -std::atan2(last.y, last.x) + 2 * float(pi);
+  if (end - start > 3 * pi)
+    end -= 2 * pi;
+  else if (end - start < pi)
+    end += 2 * pi;
+  bool half_passed = false;
+  std::vector<std::vector<float>> expected(32);
+  for (std::size_t i = 0; i < sweep.size(); ++i) {
+    float ori = -std::atan2(sweep.points[i].y, sweep.points[i].x);
+    if (!half_passed) {
+      if (ori < start - pi / 2)
+        ori += 2 * pi;
+      else if (ori > start + pi * 3 / 2)
+        ori -= 2 * pi;
+      if (ori - start > pi) half_passed = true;
+    } else {
+      ori += 2 * pi;
+      if (ori < end - pi * 3 / 2)
+        ori += 2 * pi;
+      else if (ori > end + pi / 2)
+        ori -= 2 * pi;
+    }
+    expected[i % 32].push_back(std::clamp((ori - start) / (end - start), 0.0f, 1.0f));
+  }
+  for (int threads : {1, 2, 5}) {
+    const ScanLines lines = make_scan_lines(sweep, hdl32e_params(), threads);
+    for (int r = 0; r < 32; ++r) {
+      const std::vector<float> s(lines.s.begin() + long(lines.begin[r]), lines.s.begin() + long(lines.end[r]));
+      ASSERT_EQ(s, expected[r]) << "ring " << r << ", " << threads << " threads";
     }
   }
 }

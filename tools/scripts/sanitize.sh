@@ -37,11 +37,12 @@ if [[ " $steps " == *" asan "* ]]; then
 fi
 
 if [[ " $steps " == *" tsan "* ]]; then
-  # Every method on the OpenMP backend, the range image, and the k-d tree's parallel build of its parts. (The
-  # range image's `omp parallel for` loops run serially: of core, only kdtree.cpp is compiled with OpenMP.)
+  # Every method on the OpenMP backend, the range image, and core's host tasks (core/parallel): the k-d tree's
+  # parts and the LOAM front end's scan lines and rings built side by side. (The range image's `omp parallel
+  # for` loops run serially: of core, only host_tasks.cpp is compiled with OpenMP.)
   # ICP, and NDT on exact ranges, miss their accuracy bounds in this clang build, identically on one thread and
   # two (not a race; the GCC builds pass): left out here until that is understood.
-  tsan_tests=(test_synthetic_registration test_range_image test_kdtree)
+  tsan_tests=(test_synthetic_registration test_range_image test_kdtree test_host_tasks test_feature_extraction)
   cmake -S "$root" -B "$root/build-tsan" "${common[@]}" -DCMAKE_CXX_COMPILER=clang++ -DCANYON_SANITIZE=thread >/dev/null
   cmake --build "$root/build-tsan" --parallel "$(nproc)" --target "${tsan_tests[@]}"
   for t in "${tsan_tests[@]}"; do

@@ -1,0 +1,1 @@
+canyon_test(test_host_tasks test_host_tasks.cpp)
