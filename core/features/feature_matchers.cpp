@@ -24,11 +24,83 @@ std::size_t forward_bound(const ScanMatchParams& p, std::size_t queries, std::si
   return p.fixed_forward_bound ? reference : std::min(queries, reference);
 }
 
+// A lower bound of the float squared distance from q to any point in the block: the box's distance, less a
+// margin wider than the rounding of either computation.
+float lower_bound(const RingBlock& b, Vec3f q) {
+  const float v[3] = {q.x, q.y, q.z};
+  float d = 0.0f;
+  for (int a = 0; a < 3; ++a) {
+    const float gap = std::max({0.0f, b.lo[a] - v[a], v[a] - b.hi[a]});
+    d += gap * gap;
+  }
+  return d * (1.0f - 1e-5f);
+}
+
+// C.1's walks along the ring-ordered reference from the nearest point j: forward over k = j+1 .. bound-1 and
+// backward over k = j-1 .. 0, each ending at the first point beyond the ring window. visit(k, ring, d) sees
+// the points in the originals' order, but for whole blocks inside the window that limit(min_ring, max_ring)
+// shows useless: no point of theirs can come strictly closer than the bests its rings compete for, so the
+// same partners are found.
+template <typename Limit, typename Visit>
+void walk_forward(const ScanReference& ref, Vec3f q, std::size_t j, std::size_t bound, int scan, float window,
+                  const Limit& limit, const Visit& visit) {
+  constexpr std::size_t B = RingBlock::kPoints;
+  for (std::size_t k = j + 1; k < bound;) {
+    if (k % B == 0 && k / B < ref.blocks().size() && k + B <= bound) {
+      const RingBlock& b = ref.blocks()[k / B];
+      if (!(b.max_ring > scan + window) && lower_bound(b, q) >= limit(b.min_ring, b.max_ring)) {
+        k += B;
+        continue;
+      }
+    }
+    const int ring = ring_of(ref.cloud(), k);
+    if (ring > scan + window) break;
+    visit(k, ring, squared_distance(ref.cloud().points[k], q));
+    ++k;
+  }
+}
+
+template <typename Limit, typename Visit>
+void walk_backward(const ScanReference& ref, Vec3f q, std::size_t j, int scan, float window, const Limit& limit,
+                   const Visit& visit) {
+  constexpr std::size_t B = RingBlock::kPoints;
+  for (std::size_t k = j; k-- > 0;) {
+    if ((k + 1) % B == 0 && k / B < ref.blocks().size()) {
+      const RingBlock& b = ref.blocks()[k / B];
+      if (!(b.min_ring < scan - window) && lower_bound(b, q) >= limit(b.min_ring, b.max_ring)) {
+        k -= B - 1;
+        continue;
+      }
+    }
+    const int ring = ring_of(ref.cloud(), k);
+    if (ring < scan - window) break;
+    visit(k, ring, squared_distance(ref.cloud().points[k], q));
+  }
+}
+
 }  // namespace
 
 ScanReference::ScanReference(FeatureCloud cloud, int threads)
     : cloud_(std::make_unique<FeatureCloud>(std::move(cloud))),
-      tree_(cloud_->empty() ? nullptr : std::make_unique<KdTree>(cloud_->points, threads)) {}
+      tree_(cloud_->empty() ? nullptr : std::make_unique<KdTree>(cloud_->points, threads)) {
+  const FeatureCloud& c = *cloud_;
+  blocks_.resize(c.size() / RingBlock::kPoints);
+  for (std::size_t b = 0; b < blocks_.size(); ++b) {
+    RingBlock& box = blocks_[b];
+    const std::size_t first = b * RingBlock::kPoints;
+    const Vec3f& p0 = c.points[first];
+    box = {{p0.x, p0.y, p0.z}, {p0.x, p0.y, p0.z}, ring_of(c, first), ring_of(c, first)};
+    for (std::size_t k = first + 1; k < first + RingBlock::kPoints; ++k) {
+      const float v[3] = {c.points[k].x, c.points[k].y, c.points[k].z};
+      for (int a = 0; a < 3; ++a) {
+        box.lo[a] = std::min(box.lo[a], v[a]);
+        box.hi[a] = std::max(box.hi[a], v[a]);
+      }
+      box.min_ring = std::min(box.min_ring, ring_of(c, k));
+      box.max_ring = std::max(box.max_ring, ring_of(c, k));
+    }
+  }
+}
 
 ScanMatcher::ScanMatcher(FeatureFactorKind kind, const FeatureCloud& queries, const ScanReference& reference,
                          const ScanMatchParams& params)
@@ -45,22 +117,25 @@ FeatureFactor ScanMatcher::match(std::size_t i, const SweepPose& pose) const {
   return kind_ == FeatureFactorKind::kLine ? line(f, q, j) : plane(f, q, j);
 }
 
+// The line partner l: the nearest point on another ring within the window.
 FeatureFactor ScanMatcher::line(FeatureFactor f, Vec3f q, uint32_t j) const {
   const FeatureCloud& ref = reference_.cloud();
   const int scan = ring_of(ref, j);
+  const float window = params_.ring_window;
   float best = params_.max_squared_distance;
   std::size_t l = ref.size();
-  const std::size_t bound = forward_bound(params_, queries_.size(), ref.size());
-  for (std::size_t k = std::size_t(j) + 1; k < bound; ++k) {
-    if (ring_of(ref, k) > scan + params_.ring_window) break;
-    const float d = squared_distance(ref.points[k], q);
-    if (ring_of(ref, k) > scan && d < best) best = d, l = k;
-  }
-  for (std::size_t k = j; k-- > 0;) {
-    if (ring_of(ref, k) < scan - params_.ring_window) break;
-    const float d = squared_distance(ref.points[k], q);
-    if (ring_of(ref, k) < scan && d < best) best = d, l = k;
-  }
+  constexpr float kNoCandidate = -1.0f;  // a block of no candidate is always skipped
+  walk_forward(
+      reference_, q, j, forward_bound(params_, queries_.size(), ref.size()), scan, window,
+      [&](int, int max_ring) { return max_ring > scan ? best : kNoCandidate; },
+      [&](std::size_t k, int ring, float d) {
+        if (ring > scan && d < best) best = d, l = k;
+      });
+  walk_backward(
+      reference_, q, j, scan, window, [&](int min_ring, int) { return min_ring < scan ? best : kNoCandidate; },
+      [&](std::size_t k, int ring, float d) {
+        if (ring < scan && d < best) best = d, l = k;
+      });
   if (l == ref.size()) return f;
   f.kind = FeatureFactorKind::kLine;
   f.a = ref.points[j];
@@ -68,32 +143,37 @@ FeatureFactor ScanMatcher::line(FeatureFactor f, Vec3f q, uint32_t j) const {
   return f;
 }
 
+// The plane partners: l, the nearest on j's ring (forward: rings up to j's; backward: from j's), and m, the
+// nearest on another ring within the window.
 FeatureFactor ScanMatcher::plane(FeatureFactor f, Vec3f q, uint32_t j) const {
   const FeatureCloud& ref = reference_.cloud();
   const int scan = ring_of(ref, j);
+  const float window = params_.ring_window;
   float best_l = params_.max_squared_distance, best_m = params_.max_squared_distance;
   std::size_t l = ref.size(), m = ref.size();
-  const std::size_t bound = forward_bound(params_, queries_.size(), ref.size());
-  for (std::size_t k = std::size_t(j) + 1; k < bound; ++k) {
-    const int ring = ring_of(ref, k);
-    if (ring > scan + params_.ring_window) break;
-    const float d = squared_distance(ref.points[k], q);
-    if (ring <= scan && d < best_l) {
-      best_l = d, l = k;
-    } else if (ring > scan && d < best_m) {
-      best_m = d, m = k;
-    }
-  }
-  for (std::size_t k = j; k-- > 0;) {
-    const int ring = ring_of(ref, k);
-    if (ring < scan - params_.ring_window) break;
-    const float d = squared_distance(ref.points[k], q);
-    if (ring >= scan && d < best_l) {
-      best_l = d, l = k;
-    } else if (ring < scan && d < best_m) {
-      best_m = d, m = k;
-    }
-  }
+  // A block's points compete for l, for m or for either: one of its points can only win below the larger best.
+  const auto limit = [&](bool some_l, bool some_m) {
+    return some_l && some_m ? std::max(best_l, best_m) : some_l ? best_l : best_m;
+  };
+  walk_forward(
+      reference_, q, j, forward_bound(params_, queries_.size(), ref.size()), scan, window,
+      [&](int min_ring, int max_ring) { return limit(min_ring <= scan, max_ring > scan); },
+      [&](std::size_t k, int ring, float d) {
+        if (ring <= scan && d < best_l) {
+          best_l = d, l = k;
+        } else if (ring > scan && d < best_m) {
+          best_m = d, m = k;
+        }
+      });
+  walk_backward(
+      reference_, q, j, scan, window, [&](int min_ring, int max_ring) { return limit(max_ring >= scan, min_ring < scan); },
+      [&](std::size_t k, int ring, float d) {
+        if (ring >= scan && d < best_l) {
+          best_l = d, l = k;
+        } else if (ring < scan && d < best_m) {
+          best_m = d, m = k;
+        }
+      });
   if (l == ref.size() || m == ref.size()) return f;
   const Vec3f a = ref.points[j];
   Vec3f n = cross(ref.points[l] - a, ref.points[m] - a);

@@ -18,18 +18,28 @@
 
 namespace canyon::features {
 
-// A previous frame's feature cloud, kept with its k-d tree (built on up to `threads` threads) for
-// scan-to-scan matching.
+// Consecutive points of a scan reference, boxed: the ring walks of C.1 skip a block that cannot hold a
+// better partner than the best found so far.
+struct RingBlock {
+  static constexpr std::size_t kPoints = 16;
+  float lo[3], hi[3];
+  int min_ring, max_ring;
+};
+
+// A previous frame's feature cloud, kept with its k-d tree (built on up to `threads` threads) and its
+// blocks for scan-to-scan matching.
 class ScanReference {
  public:
   ScanReference(FeatureCloud cloud, int threads);
   const FeatureCloud& cloud() const { return *cloud_; }
   const KdTree& tree() const { return *tree_; }  // only when size() > 0
+  const std::vector<RingBlock>& blocks() const { return blocks_; }  // block b: points [16 b, 16 b + 16)
   std::size_t size() const { return cloud_->size(); }
 
  private:
   std::unique_ptr<FeatureCloud> cloud_;  // owned apart, so the tree's reference to its points stays valid
   std::unique_ptr<KdTree> tree_;  // none for an empty cloud
+  std::vector<RingBlock> blocks_;  // the whole blocks only
 };
 
 struct ScanMatchParams {

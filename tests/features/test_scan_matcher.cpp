@@ -1,0 +1,129 @@
+// Scan-to-scan correspondences (C.1) on the real HDL-32E pair: ScanMatcher, which skips blocks of the
+// reference that cannot hold a better partner, finds exactly the partners of the originals' plain walk along
+// the ring-ordered reference (written out below as the spec gives it), with and without NOTE C.1's bound.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+
+#include "core/features/feature_matchers.hpp"
+#include "core/io/scan_io.hpp"
+#include "core/math/distance.hpp"
+#include "core/registration/feature_solver.hpp"
+#include "tests/support/test_data.hpp"
+
+namespace canyon::features {
+namespace {
+
+FeatureSet features_of(const char* file) {
+  ScanLineParams sp;
+  sp.fan = lidar_fan("hdl32e");
+  return extract_features(make_scan_lines(read_scan(test::data_dir() / file), sp), ExtractionParams{});
+}
+
+// The partners of query q (nearest reference point j) by the plain walks: line -> l, plane -> l and m.
+struct Partners {
+  std::size_t l, m;
+};
+Partners plain_walk(FeatureFactorKind kind, const FeatureCloud& ref, Vec3f q, std::size_t j, std::size_t bound,
+                    const ScanMatchParams& p) {
+  const auto ring = [&](std::size_t k) { return int(ref.ring[k]); };
+  const int scan = ring(j);
+  float best_l = p.max_squared_distance, best_m = p.max_squared_distance;
+  Partners out{ref.size(), ref.size()};
+  for (std::size_t k = j + 1; k < bound; ++k) {
+    if (ring(k) > scan + p.ring_window) break;
+    const float d = squared_distance(ref.points[k], q);
+    if (kind == FeatureFactorKind::kLine) {
+      if (ring(k) > scan && d < best_l) best_l = d, out.l = k;
+    } else if (ring(k) <= scan && d < best_l) {
+      best_l = d, out.l = k;
+    } else if (ring(k) > scan && d < best_m) {
+      best_m = d, out.m = k;
+    }
+  }
+  for (std::size_t k = j; k-- > 0;) {
+    if (ring(k) < scan - p.ring_window) break;
+    const float d = squared_distance(ref.points[k], q);
+    if (kind == FeatureFactorKind::kLine) {
+      if (ring(k) < scan && d < best_l) best_l = d, out.l = k;
+    } else if (ring(k) >= scan && d < best_l) {
+      best_l = d, out.l = k;
+    } else if (ring(k) < scan && d < best_m) {
+      best_m = d, out.m = k;
+    }
+  }
+  return out;
+}
+
+void expect_plain_walk_partners(FeatureFactorKind kind, const FeatureCloud& queries, const FeatureCloud& reference,
+                                bool fixed_bound) {
+  ScanMatchParams params;
+  params.fixed_forward_bound = fixed_bound;
+  const ScanReference ref(reference, 2);
+  const ScanMatcher matcher(kind, queries, ref, params);
+  // A small motion, so that the queries do not sit on reference points.
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = Eigen::AngleAxisd(0.02, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  T.translation() = Eigen::Vector3d(0.3, -0.1, 0.02);
+  const SweepPose pose = sweep_pose(T);
+  const std::size_t bound = fixed_bound ? reference.size() : std::min(queries.size(), reference.size());
+  std::size_t matched = 0;
+  for (std::size_t i = 0; i < queries.size(); ++i) {
+    const FeatureFactor f = matcher.match(i, pose);
+    const Vec3f q = apply(interpolate_pose(pose, queries.s[i]), queries.points[i]);
+    uint32_t j;
+    float dj;
+    if (!ref.tree().nearest(q, params.max_squared_distance, j, dj)) {
+      EXPECT_EQ(f.kind, FeatureFactorKind::kNone) << i;
+      continue;
+    }
+    const Partners w = plain_walk(kind, reference, q, j, bound, params);
+    if (kind == FeatureFactorKind::kLine) {
+      if (w.l == reference.size()) {
+        EXPECT_EQ(f.kind, FeatureFactorKind::kNone) << i;
+        continue;
+      }
+      ASSERT_EQ(f.kind, FeatureFactorKind::kLine) << i;
+      EXPECT_EQ(f.b.x, reference.points[w.l].x) << i;
+      EXPECT_EQ(f.b.y, reference.points[w.l].y) << i;
+      EXPECT_EQ(f.b.z, reference.points[w.l].z) << i;
+      ++matched;
+      continue;
+    }
+    if (w.l == reference.size() || w.m == reference.size()) {
+      EXPECT_EQ(f.kind, FeatureFactorKind::kNone) << i;
+      continue;
+    }
+    const Vec3f a = reference.points[j];
+    const Vec3f n = cross(reference.points[w.l] - a, reference.points[w.m] - a);
+    const float len = std::sqrt(squared_norm(n));
+    if (!(len > 0.0f)) continue;
+    ASSERT_EQ(f.kind, FeatureFactorKind::kPlane) << i;
+    EXPECT_EQ(f.a.x, ((1.0f / len) * n).x) << i;
+    EXPECT_EQ(f.a.y, ((1.0f / len) * n).y) << i;
+    EXPECT_EQ(f.a.z, ((1.0f / len) * n).z) << i;
+    ++matched;
+  }
+  std::cout << "[scan matcher] " << (kind == FeatureFactorKind::kLine ? "lines" : "planes") << ", "
+            << (fixed_bound ? "whole reference" : "NOTE C.1 bound") << ": " << matched << " of " << queries.size()
+            << " queries matched\n";
+  EXPECT_GT(matched, queries.size() / 2);
+}
+
+TEST(ScanMatcher, FindsThePartnersOfThePlainWalk) {
+  const char* a = "fast_gicp_pair/251370668.pcd";
+  const char* b = "fast_gicp_pair/251371071.pcd";
+  CANYON_REQUIRE_DATA(a);
+  const FeatureSet reference = features_of(a), current = features_of(b);
+  for (const bool fixed : {false, true}) {
+    expect_plain_walk_partners(FeatureFactorKind::kLine, current.sharp, reference.less_sharp, fixed);
+    expect_plain_walk_partners(FeatureFactorKind::kPlane, current.flat, reference.less_flat, fixed);
+    // Many more queries than the quotas give, so that the walks cross most of the reference.
+    expect_plain_walk_partners(FeatureFactorKind::kPlane, current.less_flat, reference.less_flat, fixed);
+  }
+}
+
+}  // namespace
+}  // namespace canyon::features
