@@ -252,23 +252,42 @@ int CloudNeighbors::nearest(Vec3f q, int k, float max_squared_distance, Vec3f* p
 }
 
 MapMatcher::MapMatcher(const std::vector<Vec3f>& queries, const MapNeighbors& map, FeatureFactorKind kind,
-                       const MapMatchParams& params)
-    : queries_(queries), map_(map), kind_(kind), params_(params) {
+                       const MapMatchParams& params, bool reuse_neighbors)
+    : queries_(queries),
+      map_(map),
+      kind_(kind),
+      params_(params),
+      balls_(reuse_neighbors && map.gathers() ? queries.size() : 0) {
   params_.neighbors = std::clamp(params_.neighbors, 3, kMaxNeighbors);
+}
+
+// A map point closer than r to q is closer than r + kMargin to a centre at most kMargin from q; the ball's
+// radius is widened beyond the float rounding of the three distances involved.
+int MapMatcher::neighbors(std::size_t i, Vec3f q, Vec3f* points, float* squared_distances) const {
+  const int k = params_.neighbors;
+  if (balls_.empty()) return map_.nearest(q, k, params_.max_squared_distance, points, squared_distances);
+  Ball& ball = balls_[i];
+  if (!ball.filled || !(squared_distance(q, ball.centre) <= kMargin * kMargin)) {
+    const float r = (std::sqrt(params_.max_squared_distance) + kMargin) * (1.0f + 1e-5f);
+    map_.within(q, r * r, ball.points);
+    ball.centre = q;
+    ball.filled = true;
+  }
+  return mapping::nearest_among(ball.points, q, k, params_.max_squared_distance, points, squared_distances);
 }
 
 FeatureFactor MapMatcher::match(std::size_t i, const SweepPose& pose) const {
   FeatureFactor f{queries_[i], 1.0f, FeatureFactorKind::kNone, {0, 0, 0}, {0, 0, 0}};
   const Vec3f q = apply(pose.T, f.point);
-  Vec3f neighbors[kMaxNeighbors];
+  Vec3f near[kMaxNeighbors];
   float d2[kMaxNeighbors];
   const int k = params_.neighbors;
-  if (map_.nearest(q, k, params_.max_squared_distance, neighbors, d2) < k) return f;
+  if (neighbors(i, q, near, d2) < k) return f;
   if (kind_ == FeatureFactorKind::kLine) {
-    if (fit_map_line(neighbors, k, params_, f.a, f.b)) f.kind = FeatureFactorKind::kLine;
+    if (fit_map_line(near, k, params_, f.a, f.b)) f.kind = FeatureFactorKind::kLine;
   } else {
     float d;
-    if (fit_map_plane(neighbors, k, params_, f.a, d)) {
+    if (fit_map_plane(near, k, params_, f.a, d)) {
       f.kind = FeatureFactorKind::kPlane;
       f.b = Vec3f{d, 0, 0};
     }

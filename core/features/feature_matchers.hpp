@@ -86,6 +86,10 @@ class MapNeighbors {
   // The k nearest points within sqrt(max_squared_distance), nearest first; how many were found. Thread-safe.
   virtual int nearest(Vec3f q, int k, float max_squared_distance, Vec3f* points, float* squared_distances) const = 0;
   virtual std::size_t size() const = 0;
+  // Maps that can list every point within any radius of q (into `out`), in no order, so that nearest_among()
+  // on that list answers nearest() for queries close to q. Thread-safe.
+  virtual bool gathers() const { return false; }
+  virtual void within(Vec3f, float, std::vector<Vec3f>& out) const { out.clear(); }
 };
 
 class FeatureMapNeighbors final : public MapNeighbors {
@@ -95,6 +99,10 @@ class FeatureMapNeighbors final : public MapNeighbors {
     return map_.nearest(cls_, q, k, max_squared_distance, points, squared_distances);
   }
   std::size_t size() const override { return map_.window_size(cls_); }
+  bool gathers() const override { return true; }
+  void within(Vec3f q, float max_squared_distance, std::vector<Vec3f>& out) const override {
+    map_.within(cls_, q, max_squared_distance, out);
+  }
 
  private:
   const mapping::FeatureMap& map_;
@@ -113,19 +121,33 @@ class CloudNeighbors final : public MapNeighbors {
 };
 
 // Map-bound points (rigid: their sweep fraction is ignored) against the map's corners (lines) or surfaces
-// (planes).
+// (planes). The solver moves a query a few centimetres an iteration, and the map does not change while it
+// runs: with reuse_neighbors, where the map gathers, a query keeps the map points within a margin of where it
+// last searched and finds its neighbours among them until it has moved beyond the margin. The neighbours are
+// the map's own. Filling such a ball costs about two searches: it pays when a solve associates the same
+// queries several times (loam_velodyne's 10 iterations), not A-LOAM's 2.
 class MapMatcher final : public FeatureMatcher {
  public:
   MapMatcher(const std::vector<Vec3f>& queries, const MapNeighbors& map, FeatureFactorKind kind,
-             const MapMatchParams& params);
+             const MapMatchParams& params, bool reuse_neighbors);
   std::size_t size() const override { return queries_.size(); }
   FeatureFactor match(std::size_t i, const SweepPose& pose) const override;
 
+  static constexpr float kMargin = 0.1f;  // m
+
  private:
+  struct Ball {
+    Vec3f centre{0, 0, 0};
+    bool filled = false;
+    std::vector<Vec3f> points;  // the map points within the gate's radius + kMargin of the centre
+  };
+  int neighbors(std::size_t i, Vec3f q, Vec3f* points, float* squared_distances) const;
+
   const std::vector<Vec3f>& queries_;
   const MapNeighbors& map_;
   FeatureFactorKind kind_;
   MapMatchParams params_;
+  mutable std::vector<Ball> balls_;  // per query; match(i) is the only user of balls_[i]
 };
 
 // The line fitted to neighbours (C.3): false when they are not elongated enough.

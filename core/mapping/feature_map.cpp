@@ -129,6 +129,24 @@ bool before(float da, const Vec3f& a, float db, const Vec3f& b) {
   return a.z < b.z;
 }
 
+// The float distance every search of this file uses.
+float squared_gap(float x, float y, float z, Vec3f q) {
+  const float dx = x - q.x, dy = y - q.y, dz = z - q.z;
+  return dx * dx + dy * dy + dz * dz;
+}
+
+// Offers p (at d2 < the gate) to the sorted k best found so far, `count` of them.
+void offer(const Vec3f& p, float d2, int k, int& count, Vec3f* out, float* out_d2) {
+  if (count == k && !before(d2, p, out_d2[k - 1], out[k - 1])) return;
+  int i = count < k ? count++ : k - 1;
+  for (; i > 0 && before(d2, p, out_d2[i - 1], out[i - 1]); --i) {
+    out_d2[i] = out_d2[i - 1];
+    out[i] = out[i - 1];
+  }
+  out_d2[i] = d2;
+  out[i] = p;
+}
+
 }  // namespace
 
 struct FeatureMap::Impl {
@@ -222,22 +240,30 @@ struct FeatureMap::Impl {
       const auto it = cm.cells.find(cand[c].key);
       if (it == cm.cells.end()) continue;
       for (const Entry& e : it->second.entries) {
-        const float dx = e.x - q.x, dy = e.y - q.y, dz = e.z - q.z;
-        const float d2 = dx * dx + dy * dy + dz * dz;
+        const float d2 = squared_gap(e.x, e.y, e.z, q);
         if (!(d2 < max_sq)) continue;
         const Vec3f p{e.x, e.y, e.z};
         if (count == k && !before(d2, p, out_d2[k - 1], out[k - 1])) continue;
-        if (!visible(e)) continue;
-        int i = count < k ? count++ : k - 1;
-        for (; i > 0 && before(d2, p, out_d2[i - 1], out[i - 1]); --i) {
-          out_d2[i] = out_d2[i - 1];
-          out[i] = out[i - 1];
-        }
-        out_d2[i] = d2;
-        out[i] = p;
+        if (visible(e)) offer(p, d2, k, count, out, out_d2);
       }
     }
     return count;
+  }
+
+  // Every visible point closer than sqrt(max_sq) to q: the cells lo..hi as search() bounds them.
+  template <typename Visible>
+  void gather(const ClassMap& cm, Vec3f q, float max_sq, std::vector<Vec3f>& out, const Visible& visible) const {
+    const float g = std::sqrt(max_sq) * 1.0001f;
+    const VoxelCoord lo = cm.cell_coord(voxel_coord({q.x - g, q.y - g, q.z - g}, cm.inv_leaf));
+    const VoxelCoord hi = cm.cell_coord(voxel_coord({q.x + g, q.y + g, q.z + g}, cm.inv_leaf));
+    for (int32_t x = lo.x; x <= hi.x; ++x)
+      for (int32_t y = lo.y; y <= hi.y; ++y)
+        for (int32_t z = lo.z; z <= hi.z; ++z) {
+          const auto it = cm.cells.find(voxel_key(VoxelCoord{x, y, z}));
+          if (it == cm.cells.end()) continue;
+          for (const Entry& e : it->second.entries)
+            if (squared_gap(e.x, e.y, e.z, q) < max_sq && visible(e)) out.push_back({e.x, e.y, e.z});
+        }
   }
 };
 
@@ -387,6 +413,30 @@ int FeatureMap::nearest(FeatureClass cls, Vec3f q, int k, float max_squared_dist
   const uint8_t* visible = m.cube_visible.data();
   return m.search(cm, q, k, max_squared_distance, points, squared_distances,
                   [visible](const Entry& e) { return visible[e.cube] != 0; });
+}
+
+void FeatureMap::within(FeatureClass cls, Vec3f q, float max_squared_distance, std::vector<Vec3f>& out) const {
+  out.clear();
+  const Impl& m = *impl_;
+  if (!m.window_set || !(max_squared_distance > 0)) return;
+  const ClassMap& cm = m.classes[int(cls)];
+  if (m.params.window == MapWindow::kBox) {
+    m.gather(cm, q, max_squared_distance, out, [&](const Entry& e) { return m.window_box.contains(e.x, e.y, e.z); });
+    return;
+  }
+  const uint8_t* visible = m.cube_visible.data();
+  m.gather(cm, q, max_squared_distance, out, [visible](const Entry& e) { return visible[e.cube] != 0; });
+}
+
+int nearest_among(const std::vector<Vec3f>& points, Vec3f q, int k, float max_squared_distance, Vec3f* out,
+                  float* squared_distances) {
+  int count = 0;
+  if (k <= 0) return 0;
+  for (const Vec3f& p : points) {
+    const float d2 = squared_gap(p.x, p.y, p.z, q);
+    if (d2 < max_squared_distance) offer(p, d2, k, count, out, squared_distances);
+  }
+  return count;
 }
 
 std::size_t FeatureMap::window_size(FeatureClass cls) const {

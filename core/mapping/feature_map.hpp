@@ -67,6 +67,10 @@ class FeatureMap {
   int nearest(FeatureClass cls, Vec3f q, int k, float max_squared_distance, Vec3f* points,
               float* squared_distances) const;
 
+  // Every point of `cls` in the window closer than sqrt(max_squared_distance) to q, in no particular order,
+  // into `out` (cleared first); any radius. Thread-safe for concurrent calls.
+  void within(FeatureClass cls, Vec3f q, float max_squared_distance, std::vector<Vec3f>& out) const;
+
   std::size_t window_size(FeatureClass cls) const;  // points in the current window
   std::size_t size(FeatureClass cls) const;         // points in the whole map
   // Every point of the class (for pictures and tests), in a fixed order.
@@ -76,5 +80,10 @@ class FeatureMap {
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
+
+// The k nearest of `points` closer than sqrt(max_squared_distance) to q, in nearest()'s order (distance, then
+// coordinates): the points within() gathered around a nearby centre give the same answer as nearest().
+int nearest_among(const std::vector<Vec3f>& points, Vec3f q, int k, float max_squared_distance, Vec3f* out,
+                  float* squared_distances);
 
 }  // namespace canyon::mapping

@@ -138,13 +138,17 @@ RegistrationResult FeatureOdometry::scan_to_map(const std::vector<Vec3f>& corner
                   "); kept the prediction";
     return result;
   }
-  const features::MapMatcher edge_matcher(corners, *map_corners, FeatureFactorKind::kLine, variant_.map_match);
-  const features::MapMatcher plane_matcher(surfaces, *map_surfaces, FeatureFactorKind::kPlane, variant_.map_match);
   FeatureSolverParams params = variant_.mapping;
   if (variant_.mapping_outer_start > 0) {
     params.max_iterations = mapping_outer_ * params.reassociate_every;
     mapping_outer_ = std::max(variant_.mapping_outer_min, mapping_outer_ - 1);
   }
+  // Keeping each query's neighbourhood (MapMatcher) pays on the real HDL-32E pair with loam_velodyne's 10
+  // associations and F-LOAM's first 12, and loses with A-LOAM's 2.
+  const bool reuse = params.max_iterations >= 3 * params.reassociate_every;
+  const features::MapMatcher edge_matcher(corners, *map_corners, FeatureFactorKind::kLine, variant_.map_match, reuse);
+  const features::MapMatcher plane_matcher(surfaces, *map_surfaces, FeatureFactorKind::kPlane, variant_.map_match,
+                                           reuse);
   result = align_features(backend_, {&edge_matcher, &plane_matcher}, guess, params);
   if (!usable(result.T_target_source)) {
     result.T_target_source = guess;

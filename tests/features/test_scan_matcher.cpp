@@ -125,5 +125,47 @@ TEST(ScanMatcher, FindsThePartnersOfThePlainWalk) {
   }
 }
 
+// MapMatcher keeping each query's neighbourhood gives the factors of one that searches the map every time,
+// over a solve-like sequence of poses: small steps, and jumps beyond the margin that refill the balls.
+TEST(MapMatcher, ReusedNeighbourhoodsGiveTheMapsOwnFactors) {
+  const char* a = "fast_gicp_pair/251370668.pcd";
+  const char* b = "fast_gicp_pair/251371071.pcd";
+  CANYON_REQUIRE_DATA(a);
+  const FeatureSet reference = features_of(a), current = features_of(b);
+  mapping::FeatureMapParams mp;
+  mapping::FeatureMap map(mp);
+  map.insert(mapping::FeatureClass::kCorner, reference.less_sharp.points, Eigen::Isometry3d::Identity());
+  map.insert(mapping::FeatureClass::kSurface, reference.less_flat.points, Eigen::Isometry3d::Identity());
+  map.set_window(Eigen::Isometry3d::Identity());
+  const FeatureMapNeighbors corners(map, mapping::FeatureClass::kCorner);
+  const FeatureMapNeighbors surfaces(map, mapping::FeatureClass::kSurface);
+  const MapMatchParams params;
+  struct Case {
+    FeatureFactorKind kind;
+    const std::vector<Vec3f>& queries;
+    const MapNeighbors& map;
+  };
+  for (const Case& c : {Case{FeatureFactorKind::kLine, current.less_sharp.points, corners},
+                        Case{FeatureFactorKind::kPlane, current.less_flat.points, surfaces}}) {
+    const MapMatcher plain(c.queries, c.map, c.kind, params, false), reusing(c.queries, c.map, c.kind, params, true);
+    std::size_t factors = 0;
+    for (int step = 0; step < 8; ++step) {
+      Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+      const double jump = step == 4 ? 0.3 : 0.0;
+      T.linear() = Eigen::AngleAxisd(0.002 * step, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+      T.translation() = Eigen::Vector3d(0.03 * step + jump, -0.02 * step, 0.01 * step);
+      const SweepPose pose = sweep_pose(T);
+      for (std::size_t i = 0; i < c.queries.size(); ++i) {
+        const FeatureFactor x = plain.match(i, pose), y = reusing.match(i, pose);
+        ASSERT_EQ(x.kind, y.kind) << "step " << step << " query " << i;
+        factors += x.kind != FeatureFactorKind::kNone;
+        ASSERT_TRUE(x.a.x == y.a.x && x.a.y == y.a.y && x.a.z == y.a.z) << "step " << step << " query " << i;
+        ASSERT_TRUE(x.b.x == y.b.x && x.b.y == y.b.y && x.b.z == y.b.z) << "step " << step << " query " << i;
+      }
+    }
+    EXPECT_GT(factors, 8 * c.queries.size() / 4);
+  }
+}
+
 }  // namespace
 }  // namespace canyon::features

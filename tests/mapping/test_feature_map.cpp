@@ -121,6 +121,58 @@ TEST(FeatureMap, NearestEqualsBruteForceOverCubeWindow) {
   }
 }
 
+// within() lists exactly the window points inside any radius (wider than the cells too), and the k nearest
+// among what it gathered around a nearby centre are nearest()'s.
+TEST(FeatureMap, WithinGathersTheWindowAndAnswersNearbyQueries) {
+  for (const MapWindow kind : {MapWindow::kCubes, MapWindow::kBox}) {
+    FeatureMapParams params;
+    params.window = kind;
+    params.cube = 10;
+    params.half_extent[2] = 0;
+    params.box_half = 12;
+    FeatureMap map(params);
+    std::mt19937 rng(11);
+    map.insert(kSurface, mixed_cloud(rng, 30000), at(0, 0, 0));
+    map.set_window(at(3, -4, 1));
+    std::vector<Vec3f> window;
+    for (const Vec3f& p : map.points(kSurface)) {
+      const auto cube = [](float v) { return int(std::floor((double(v) + 5.0) / 10.0)); };
+      const bool in = kind == MapWindow::kBox
+                          ? std::abs(p.x - 3.0f) <= 12 && std::abs(p.y + 4.0f) <= 12 && std::abs(p.z - 1.0f) <= 12
+                          : std::abs(cube(p.x)) <= 2 && std::abs(cube(p.y)) <= 2 && cube(p.z) == 0;
+      if (in) window.push_back(p);
+    }
+    ASSERT_LT(window.size(), map.size(kSurface));
+    const auto order = [](const Vec3f& a, const Vec3f& b) { return std::tie(a.x, a.y, a.z) < std::tie(b.x, b.y, b.z); };
+    std::vector<Vec3f> got, p(5);
+    std::vector<float> d2(5);
+    Vec3f want_p[5];
+    float want_d2[5];
+    for (const Vec3f& c : queries_near(map.points(kSurface), rng, 300)) {
+      for (const float r : {0.5f, 1.1f, 3.0f}) {
+        map.within(kSurface, c, r * r, got);
+        std::vector<Vec3f> want;
+        for (const Vec3f& w : window)
+          if (squared_distance(w, c) < r * r) want.push_back(w);
+        std::sort(got.begin(), got.end(), order);
+        std::sort(want.begin(), want.end(), order);
+        ASSERT_EQ(got.size(), want.size()) << "radius " << r;
+        for (std::size_t i = 0; i < got.size(); ++i) ASSERT_TRUE(same(got[i], want[i])) << "radius " << r;
+      }
+      map.within(kSurface, c, 1.1f * 1.1f, got);
+      for (const Vec3f offset : {Vec3f{0.05f, -0.03f, 0.02f}, Vec3f{-0.07f, 0.0f, 0.07f}}) {
+        const Vec3f q{c.x + offset.x, c.y + offset.y, c.z + offset.z};
+        const int n = map.nearest(kSurface, q, 5, 1.0f, want_p, want_d2);
+        ASSERT_EQ(nearest_among(got, q, 5, 1.0f, p.data(), d2.data()), n);
+        for (int i = 0; i < n; ++i) {
+          EXPECT_EQ(d2[i], want_d2[i]);
+          EXPECT_TRUE(same(p[i], want_p[i]));
+        }
+      }
+    }
+  }
+}
+
 TEST(FeatureMap, NearestEqualsBruteForceOverBox) {
   FeatureMapParams params;
   params.window = MapWindow::kBox;
