@@ -217,8 +217,8 @@ LegoFeatures extract_lego_features(const SegmentedCloud& cloud, const LegoFeatur
   return out;
 }
 
-LegoFrontEnd::LegoFrontEnd(RangeImageParams image, LegoFeatureParams features)
-    : ip_(image), extractor_(features) {}
+LegoFrontEnd::LegoFrontEnd(RangeImageParams image, LegoFeatureParams features, int threads)
+    : ip_(image), threads_(threads), extractor_(features) {}
 
 const LegoFeatures& LegoFrontEnd::process(const PointCloud& scan) {
   using clock = std::chrono::steady_clock;
@@ -227,13 +227,13 @@ const LegoFeatures& LegoFrontEnd::process(const PointCloud& scan) {
   };
   const auto t0 = clock::now();
   const SweepOrientation sweep = sweep_orientation(scan);
-  project(scan, ip_, image_);
+  project(scan, ip_, image_, threads_);
   const auto t1 = clock::now();
   label_ground(image_, ip_);
   const auto t2 = clock::now();
   segment(image_, ip_);
   const auto t3 = clock::now();
-  make_segmented_cloud(image_, ip_, sweep, cloud_);
+  make_segmented_cloud(image_, ip_, sweep, cloud_, threads_);
   const auto t4 = clock::now();
   extractor_.extract(cloud_, out_);
   const auto t5 = clock::now();

@@ -76,7 +76,8 @@ LegoFeatures extract_lego_features(const SegmentedCloud& cloud, const LegoFeatur
 // The whole front end with its buffers kept between scans: segment_scan, then the extractor.
 class LegoFrontEnd {
  public:
-  explicit LegoFrontEnd(RangeImageParams image = {}, LegoFeatureParams features = {});
+  // The range image's per-point passes run on up to `threads` threads.
+  explicit LegoFrontEnd(RangeImageParams image = {}, LegoFeatureParams features = {}, int threads = 1);
   const LegoFeatures& process(const PointCloud& scan);
   const RangeImage& image() const { return image_; }
   const SegmentedCloud& segmented() const { return cloud_; }
@@ -89,6 +90,7 @@ class LegoFrontEnd {
 
  private:
   RangeImageParams ip_;
+  int threads_;
   RangeImage image_;
   SegmentedCloud cloud_;
   LegoFeatureExtractor extractor_;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/parallel/host_tasks.hpp"
 #include "core/types/error.hpp"
 
 namespace canyon::features {
@@ -142,7 +143,7 @@ int range_image_column(const Vec3f& p, const RangeImageParams& params) {
   return c == std::numeric_limits<int>::min() ? -1 : c;
 }
 
-void project(const PointCloud& scan, const RangeImageParams& params, RangeImage& image) {
+void project(const PointCloud& scan, const RangeImageParams& params, RangeImage& image, int threads) {
   check_params(params);
   const bool ring_field = params.use_ring_field && scan.has_ring();
   if (!ring_field && !params.elevation_layout)
@@ -172,20 +173,23 @@ void project(const PointCloud& scan, const RangeImageParams& params, RangeImage&
   const uint16_t* rings = ring_field ? scan.ring.data() : nullptr;
   const float min_range = params.min_range;
   const FastPixel fast(params);
-#pragma omp parallel for schedule(static) if (n > 8192)
-  for (std::ptrdiff_t k = 0; k < std::ptrdiff_t(n); ++k) {
-    const Vec3f& p = pts[k];
-    pixel_of[k] = -1;
-    if (!finite(p)) continue;
-    const int row = rings ? (rings[k] < params.rows ? int(rings[k]) : -1) : fast.row(p);
-    if (row < 0) continue;
-    const int col = fast.column(p);
-    if (col < 0) continue;
-    const float r = std::sqrt(p.x * p.x + p.y * p.y + p.z * p.z);
-    if (r < min_range) continue;
-    pixel_of[k] = int32_t(std::size_t(row) * std::size_t(params.columns) + std::size_t(col));
-    range_of[k] = r;
-  }
+  const std::size_t blocks = block_count(n, threads, 8192);
+  run_tasks(blocks, threads, [&](std::size_t b) {
+    const Block span = block(n, blocks, b);
+    for (std::size_t k = span.begin; k < span.end; ++k) {
+      const Vec3f& p = pts[k];
+      pixel_of[k] = -1;
+      if (!finite(p)) continue;
+      const int row = rings ? (rings[k] < params.rows ? int(rings[k]) : -1) : fast.row(p);
+      if (row < 0) continue;
+      const int col = fast.column(p);
+      if (col < 0) continue;
+      const float r = std::sqrt(p.x * p.x + p.y * p.y + p.z * p.z);
+      if (r < min_range) continue;
+      pixel_of[k] = int32_t(std::size_t(row) * std::size_t(params.columns) + std::size_t(col));
+      range_of[k] = r;
+    }
+  });
   std::size_t written = 0;
   for (std::size_t k = 0; k < n; ++k) {
     const int32_t at = pixel_of[k];
@@ -348,7 +352,7 @@ void SegmentedCloud::clear() {
 }
 
 void make_segmented_cloud(const RangeImage& image, const RangeImageParams& params, const SweepOrientation& sweep,
-                          SegmentedCloud& out) {
+                          SegmentedCloud& out, int threads) {
   out.clear();
   const int rows = image.rows, cols = image.columns;
   out.row_start.resize(std::size_t(rows));
@@ -395,8 +399,11 @@ void make_segmented_cloud(const RangeImage& image, const RangeImageParams& param
   out.s.resize(n);
   float* s = out.s.data();
   const Vec3f* pts = out.points.data();
-#pragma omp parallel for schedule(static) if (n > 8192)
-  for (std::ptrdiff_t k = 0; k < std::ptrdiff_t(n); ++k) s[k] = -std::atan2(pts[k].y, pts[k].x);
+  const std::size_t blocks = block_count(n, threads, 8192);
+  run_tasks(blocks, threads, [&](std::size_t b) {
+    const Block span = block(n, blocks, b);
+    for (std::size_t k = span.begin; k < span.end; ++k) s[k] = -std::atan2(pts[k].y, pts[k].x);
+  });
   const float start = sweep.start, end = sweep.end, diff = end - start;
   bool half_passed = false;
   for (std::size_t k = 0; k < n; ++k) {
@@ -418,12 +425,13 @@ void make_segmented_cloud(const RangeImage& image, const RangeImageParams& param
   }
 }
 
-void segment_scan(const PointCloud& scan, const RangeImageParams& params, RangeImage& image, SegmentedCloud& out) {
+void segment_scan(const PointCloud& scan, const RangeImageParams& params, RangeImage& image, SegmentedCloud& out,
+                  int threads) {
   const SweepOrientation sweep = sweep_orientation(scan);
-  project(scan, params, image);
+  project(scan, params, image, threads);
   label_ground(image, params);
   segment(image, params);
-  make_segmented_cloud(image, params, sweep, out);
+  make_segmented_cloud(image, params, sweep, out, threads);
 }
 
 }  // namespace canyon::features

@@ -87,8 +87,9 @@ int range_image_row(const Vec3f& p, const RangeImageParams& params);
 int range_image_column(const Vec3f& p, const RangeImageParams& params);
 
 // Throws InputError on bad parameters, a `ring` field of the wrong length, or a scan without a `ring` field
-// (or with use_ring_field off) when the params have no elevation layout.
-void project(const PointCloud& scan, const RangeImageParams& params, RangeImage& image);
+// (or with use_ring_field off) when the params have no elevation layout. The pixels are found on up to
+// `threads` threads (here and in make_segmented_cloud's times); the results are the same for any count.
+void project(const PointCloud& scan, const RangeImageParams& params, RangeImage& image, int threads = 1);
 // B.5 ground labelling. As LeGO-LOAM, a pair with an empty pixel sets the lower pixel to kGroundUnknown, which
 // overrides a kGround it got from the pair below it.
 void label_ground(RangeImage& image, const RangeImageParams& params);
@@ -121,9 +122,10 @@ struct SegmentedCloud {
 };
 
 void make_segmented_cloud(const RangeImage& image, const RangeImageParams& params, const SweepOrientation& sweep,
-                          SegmentedCloud& out);
+                          SegmentedCloud& out, int threads = 1);
 
 // project + label_ground + segment + make_segmented_cloud.
-void segment_scan(const PointCloud& scan, const RangeImageParams& params, RangeImage& image, SegmentedCloud& out);
+void segment_scan(const PointCloud& scan, const RangeImageParams& params, RangeImage& image, SegmentedCloud& out,
+                  int threads = 1);
 
 }  // namespace canyon::features

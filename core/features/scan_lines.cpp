@@ -174,9 +174,7 @@ ScanLines make_scan_lines(const PointCloud& scan, const ScanLineParams& params, 
   constexpr uint16_t kNoRing = 0xFFFF;
   constexpr std::size_t kBlockPoints = 8192;
   const std::size_t span = last + 1 - first;
-  const std::size_t blocks = threads > 1 ? std::max<std::size_t>(1, std::min<std::size_t>(span / kBlockPoints,
-                                                                                        8 * std::size_t(threads)))
-                                         : 1;
+  const std::size_t blocks = block_count(span, threads, kBlockPoints);
   const auto block_of = [&](std::size_t k) {
     const Block b = block(span, blocks, k);
     return Block{first + b.begin, first + b.end};

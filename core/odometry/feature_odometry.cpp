@@ -68,7 +68,8 @@ FeatureOdometry::FeatureOdometry(Backend& backend, const OdometryParams& params)
       keyframes_(variant_.keyframes),
       lidar_(params.loam.lidar),
       health_(params.health) {
-  if (variant_.range_image) lego_ = std::make_unique<features::LegoFrontEnd>(variant_.image, variant_.lego);
+  if (variant_.range_image)
+    lego_ = std::make_unique<features::LegoFrontEnd>(variant_.image, variant_.lego, backend.host_threads());
   if (!runs_on(find_method(params.method), backend.name())) {
     throw InputError(params.method + " does not run on the " + backend.name() + " backend");
   }

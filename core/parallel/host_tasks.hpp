@@ -17,4 +17,12 @@ struct Block {
 };
 inline Block block(std::size_t n, std::size_t blocks, std::size_t b) { return {n * b / blocks, n * (b + 1) / blocks}; }
 
+// How many blocks n points are cut into for `threads` threads: one on one thread; else a few a thread (uneven
+// blocks even out) of at least min_points each.
+inline std::size_t block_count(std::size_t n, int threads, std::size_t min_points) {
+  if (threads <= 1) return 1;
+  const std::size_t most = 4 * std::size_t(threads), fit = n / min_points;
+  return fit < 1 ? 1 : fit < most ? fit : most;
+}
+
 }  // namespace canyon

@@ -129,3 +129,50 @@ TEST(LegoReal, Hdl32eScanByTheFormula) {
 
 }  // namespace
 }  // namespace canyon::features
+
+namespace canyon::features {
+namespace {
+
+bool same_points(const std::vector<Vec3f>& a, const std::vector<Vec3f>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (!(a[i].x == b[i].x && a[i].y == b[i].y && a[i].z == b[i].z)) return false;
+  return true;
+}
+
+// The range image's per-point passes on several threads (core/parallel/host_tasks.hpp) give the one-thread
+// segmented cloud, times and features, on the HDL-32E scan (by the formula) and a VLP-16 sweep (ring field).
+TEST(LegoReal, FrontEndDoesNotDependOnThreads) {
+  const char* hdl = "fast_gicp_pair/251370668.pcd";
+  CANYON_REQUIRE_DATA(hdl);
+  std::vector<std::pair<PointCloud, std::string>> scans{{read_scan(test::data_dir() / hdl), "hdl32e"}};
+  const auto vlp = test::data_dir() / "nebula_sensor_frames/vlp16_5frames";
+  if (std::filesystem::exists(vlp))
+    for (const auto& e : std::filesystem::directory_iterator(vlp))
+      if (e.path().extension() == ".pcd") {
+        scans.push_back({read_scan(e.path()), "vlp16"});
+        break;
+      }
+  for (const auto& [scan, sensor] : scans) {
+    LegoFrontEnd one(range_image_params(sensor), {}, 1);
+    one.process(scan);
+    for (int threads : {2, 3}) {
+      LegoFrontEnd many(range_image_params(sensor), {}, threads);
+      many.process(scan);
+      SCOPED_TRACE(sensor + ", " + std::to_string(threads) + " threads");
+      EXPECT_EQ(many.image().pixel_of, one.image().pixel_of);
+      EXPECT_EQ(many.image().range, one.image().range);
+      EXPECT_TRUE(same_points(many.segmented().points, one.segmented().points));
+      EXPECT_EQ(many.segmented().s, one.segmented().s);
+      const FeatureSet &a = many.features().features, &b = one.features().features;
+      EXPECT_TRUE(same_points(a.sharp.points, b.sharp.points));
+      EXPECT_TRUE(same_points(a.less_sharp.points, b.less_sharp.points));
+      EXPECT_TRUE(same_points(a.flat.points, b.flat.points));
+      EXPECT_TRUE(same_points(a.less_flat.points, b.less_flat.points));
+      EXPECT_EQ(a.less_flat.s, b.less_flat.s);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace canyon::features

@@ -37,9 +37,8 @@ if [[ " $steps " == *" asan "* ]]; then
 fi
 
 if [[ " $steps " == *" tsan "* ]]; then
-  # Every method on the OpenMP backend, the range image, and core's host tasks (core/parallel): the k-d tree's
-  # parts and the LOAM front end's scan lines and rings built side by side. (The range image's `omp parallel
-  # for` loops run serially: of core, only host_tasks.cpp is compiled with OpenMP.)
+  # Every method on the OpenMP backend, and core's host tasks (core/parallel): the k-d tree's parts, the
+  # range image's per-point passes, and the LOAM front end's scan lines and rings built side by side.
   # ICP, and NDT on exact ranges, miss their accuracy bounds in this clang build, identically on one thread and
   # two (not a race; the GCC builds pass): left out here until that is understood.
   tsan_tests=(test_synthetic_registration test_range_image test_kdtree test_host_tasks test_feature_extraction)
