@@ -135,9 +135,13 @@ float squared_gap(float x, float y, float z, Vec3f q) {
   return dx * dx + dy * dy + dz * dz;
 }
 
-// Offers p (at d2 < the gate) to the sorted k best found so far, `count` of them.
-void offer(const Vec3f& p, float d2, int k, int& count, Vec3f* out, float* out_d2) {
-  if (count == k && !before(d2, p, out_d2[k - 1], out[k - 1])) return;
+// Whether p (at d2 < the gate) enters the sorted k best found so far, `count` of them.
+inline bool enters(const Vec3f& p, float d2, int k, int count, const Vec3f* out, const float* out_d2) {
+  return count < k || before(d2, p, out_d2[k - 1], out[k - 1]);
+}
+
+// Puts p, which enters(), into the k best.
+inline void take(const Vec3f& p, float d2, int k, int& count, Vec3f* out, float* out_d2) {
   int i = count < k ? count++ : k - 1;
   for (; i > 0 && before(d2, p, out_d2[i - 1], out[i - 1]); --i) {
     out_d2[i] = out_d2[i - 1];
@@ -243,8 +247,7 @@ struct FeatureMap::Impl {
         const float d2 = squared_gap(e.x, e.y, e.z, q);
         if (!(d2 < max_sq)) continue;
         const Vec3f p{e.x, e.y, e.z};
-        if (count == k && !before(d2, p, out_d2[k - 1], out[k - 1])) continue;
-        if (visible(e)) offer(p, d2, k, count, out, out_d2);
+        if (enters(p, d2, k, count, out, out_d2) && visible(e)) take(p, d2, k, count, out, out_d2);
       }
     }
     return count;
@@ -434,7 +437,8 @@ int nearest_among(const std::vector<Vec3f>& points, Vec3f q, int k, float max_sq
   if (k <= 0) return 0;
   for (const Vec3f& p : points) {
     const float d2 = squared_gap(p.x, p.y, p.z, q);
-    if (d2 < max_squared_distance) offer(p, d2, k, count, out, squared_distances);
+    if (d2 < max_squared_distance && enters(p, d2, k, count, out, squared_distances))
+      take(p, d2, k, count, out, squared_distances);
   }
   return count;
 }
