@@ -16,29 +16,28 @@
 namespace canyon::features {
 namespace {
 
+void expect_same_points(const std::vector<Vec3f>& a, const std::vector<Vec3f>& b, const char* what) {
+  ASSERT_EQ(a.size(), b.size()) << what;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    ASSERT_EQ(a[i].x, b[i].x) << what << " point " << i;
+    ASSERT_EQ(a[i].y, b[i].y) << what << " point " << i;
+    ASSERT_EQ(a[i].z, b[i].z) << what << " point " << i;
+  }
+}
+
 void expect_same(const ScanLines& a, const ScanLines& b, const char* what) {
   EXPECT_EQ(a.begin, b.begin) << what;
   EXPECT_EQ(a.end, b.end) << what;
   EXPECT_EQ(a.dropped, b.dropped) << what;
   EXPECT_EQ(a.ring, b.ring) << what;
   EXPECT_EQ(a.s, b.s) << what;
-  ASSERT_EQ(a.points.size(), b.points.size()) << what;
-  for (std::size_t i = 0; i < a.points.size(); ++i) {
-    ASSERT_EQ(a.points[i].x, b.points[i].x) << what << " point " << i;
-    ASSERT_EQ(a.points[i].y, b.points[i].y) << what << " point " << i;
-    ASSERT_EQ(a.points[i].z, b.points[i].z) << what << " point " << i;
-  }
+  expect_same_points(a.points, b.points, what);
 }
 
 void expect_same(const FeatureCloud& a, const FeatureCloud& b, const char* what) {
   EXPECT_EQ(a.ring, b.ring) << what;
   EXPECT_EQ(a.s, b.s) << what;
-  ASSERT_EQ(a.points.size(), b.points.size()) << what;
-  for (std::size_t i = 0; i < a.points.size(); ++i) {
-    ASSERT_EQ(a.points[i].x, b.points[i].x) << what << " point " << i;
-    ASSERT_EQ(a.points[i].y, b.points[i].y) << what << " point " << i;
-    ASSERT_EQ(a.points[i].z, b.points[i].z) << what << " point " << i;
-  }
+  expect_same_points(a.points, b.points, what);
 }
 
 // Lines and features at 1 thread against 2, 3 and 8.
