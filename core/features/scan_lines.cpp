@@ -165,7 +165,7 @@ ScanLines make_scan_lines(const PointCloud& scan, const ScanLineParams& params, 
   while (!valid(last)) --last;
   const bool azimuth = !time_field && params.time_rule == TimeRule::kAzimuth;
   const bool full_turn = !time_field && params.time_rule == TimeRule::kFullTurn;
-  AzimuthClock clock(scan.points[first], scan.points[last]);
+  const AzimuthClock clock(scan.points[first], scan.points[last]);
   const FullTurnClock turn_clock(scan.points[first]);
 
   // Two passes over blocks of the input, side by side: the ring of every point (kNoRing when dropped), the
