@@ -322,7 +322,7 @@ FeatureSet extract_features(const ScanLines& lines, const ExtractionParams& para
   // Rings are independent: contiguous blocks of them are extracted side by side (a few blocks a thread, as
   // rings differ in length), each into its own set, and the sets joined in ring order as one pass would
   // write them.
-  const std::size_t blocks = threads > 1 ? std::min(rings, 4 * std::size_t(threads)) : 1;
+  const std::size_t blocks = block_count(rings, threads, 1);
   std::vector<FeatureSet> sets(blocks);
   std::vector<std::size_t> masked(blocks, 0);
   run_tasks(blocks, threads, [&](std::size_t k) {

@@ -253,6 +253,14 @@ struct FeatureMap::Impl {
     return count;
   }
 
+  // Calls f(visible) with the window's test of an entry: the box, or the cubes' flags.
+  template <typename F>
+  auto with_window(const F& f) const {
+    if (params.window == MapWindow::kBox) return f([&](const Entry& e) { return window_box.contains(e.x, e.y, e.z); });
+    const uint8_t* visible = cube_visible.data();
+    return f([visible](const Entry& e) { return visible[e.cube] != 0; });
+  }
+
   // Every visible point closer than sqrt(max_sq) to q: the cells lo..hi as search() bounds them.
   template <typename Visible>
   void gather(const ClassMap& cm, Vec3f q, float max_sq, std::vector<Vec3f>& out, const Visible& visible) const {
@@ -410,12 +418,8 @@ int FeatureMap::nearest(FeatureClass cls, Vec3f q, int k, float max_squared_dist
     throw std::invalid_argument("FeatureMap::nearest: max_squared_distance exceeds radius^2");
   if (k <= 0 || !m.window_set || max_squared_distance <= 0) return 0;
   const ClassMap& cm = m.classes[int(cls)];
-  if (m.params.window == MapWindow::kBox)
-    return m.search(cm, q, k, max_squared_distance, points, squared_distances,
-                    [&](const Entry& e) { return m.window_box.contains(e.x, e.y, e.z); });
-  const uint8_t* visible = m.cube_visible.data();
-  return m.search(cm, q, k, max_squared_distance, points, squared_distances,
-                  [visible](const Entry& e) { return visible[e.cube] != 0; });
+  return m.with_window(
+      [&](const auto& visible) { return m.search(cm, q, k, max_squared_distance, points, squared_distances, visible); });
 }
 
 void FeatureMap::within(FeatureClass cls, Vec3f q, float max_squared_distance, std::vector<Vec3f>& out) const {
@@ -423,12 +427,7 @@ void FeatureMap::within(FeatureClass cls, Vec3f q, float max_squared_distance, s
   const Impl& m = *impl_;
   if (!m.window_set || !(max_squared_distance > 0)) return;
   const ClassMap& cm = m.classes[int(cls)];
-  if (m.params.window == MapWindow::kBox) {
-    m.gather(cm, q, max_squared_distance, out, [&](const Entry& e) { return m.window_box.contains(e.x, e.y, e.z); });
-    return;
-  }
-  const uint8_t* visible = m.cube_visible.data();
-  m.gather(cm, q, max_squared_distance, out, [visible](const Entry& e) { return visible[e.cube] != 0; });
+  m.with_window([&](const auto& visible) { m.gather(cm, q, max_squared_distance, out, visible); });
 }
 
 int nearest_among(const std::vector<Vec3f>& points, Vec3f q, int k, float max_squared_distance, Vec3f* out,
