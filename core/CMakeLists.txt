@@ -16,6 +16,8 @@ target_compile_definitions(canyon_core PUBLIC CANYON_VERSION="${PROJECT_VERSION}
 # On version.cpp alone: the revision changes with every commit, and on the whole library it rebuilt all of it.
 set_source_files_properties(version.cpp PROPERTIES COMPILE_DEFINITIONS CANYON_GIT_REVISION="${CANYON_GIT_REVISION}")
 set_target_properties(canyon_core PROPERTIES OUTPUT_NAME canyon_core)
+# The feature factors' sums round as the CPU backend's point-wise sums do (no fused multiply-adds).
+set_source_files_properties(backend/backend.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 # Eigen aligns to the widest vector the compiler may use (32 bytes with AVX): fixed-size members would take
 # another layout in a dependant built for another ISA (RegistrationResult's H and pose, among others), and heap
 # blocks would come from Eigen's own aligned allocator on one side and be freed by free() on the other. 16 bytes,

@@ -5,7 +5,6 @@ add_library(canyon_cpu
   downsample.cpp
   group_by_voxel.cpp
   linearize.cpp
-  linearize_features.cpp
   voxel_map.cpp
 )
 add_library(canyon::cpu ALIAS canyon_cpu)

@@ -7,7 +7,6 @@
 #include "cpu/cpu_types.hpp"
 #include "cpu/downsample.hpp"
 #include "cpu/linearize.hpp"
-#include "cpu/linearize_features.hpp"
 
 namespace canyon::cpu {
 namespace {
@@ -95,16 +94,6 @@ std::unique_ptr<BackendTarget> CpuBackend::build_target(const std::vector<Target
 LinearSystem6 CpuBackend::linearize(const BackendTarget& target, const BackendCloud& source,
                                     const Rigidf& T_target_source, const CorrespondenceParams& params) {
   return cpu::linearize(target, *as_cpu(source).cloud, T_target_source, params, threads_);
-}
-
-void CpuBackend::match_features(const FeatureMatcher& matcher, const SweepPose& pose,
-                                std::vector<FeatureFactor>& factors) {
-  cpu::match_features(matcher, pose, factors, threads_);
-}
-
-LinearSystem6 CpuBackend::linearize_features(const std::vector<FeatureFactor>& factors, const SweepPose& pose,
-                                             const FeatureCost& cost) {
-  return cpu::linearize_features(factors, pose, cost, threads_);
 }
 
 }  // namespace canyon::cpu

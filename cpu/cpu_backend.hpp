@@ -20,10 +20,6 @@ class CpuBackend final : public Backend {
                                               const TargetParams& params) override;
   LinearSystem6 linearize(const BackendTarget& target, const BackendCloud& source, const Rigidf& T_target_source,
                           const CorrespondenceParams& params) override;
-  void match_features(const FeatureMatcher& matcher, const SweepPose& pose,
-                      std::vector<FeatureFactor>& factors) override;
-  LinearSystem6 linearize_features(const std::vector<FeatureFactor>& factors, const SweepPose& pose,
-                                   const FeatureCost& cost) override;
 
  private:
   int threads_;

@@ -122,12 +122,12 @@ class Backend {
   // the feature front ends and the k-d trees they search.
   virtual int host_threads() const { return 1; }
 
-  // Feature-wise methods. The defaults throw BackendError: a backend that runs them overrides both.
-  // factors[i] = matcher.match(i, pose) for every feature.
-  virtual void match_features(const FeatureMatcher& matcher, const SweepPose& pose, std::vector<FeatureFactor>& factors);
+  // Feature-wise methods, on the host threads for every backend: the searches walk core's k-d trees and
+  // feature maps, which live on the host. factors[i] = matcher.match(i, pose) for every feature.
+  void match_features(const FeatureMatcher& matcher, const SweepPose& pose, std::vector<FeatureFactor>& factors);
   // H, b and the error of the factors at `pose` (core/math/feature_factor.hpp).
-  virtual LinearSystem6 linearize_features(const std::vector<FeatureFactor>& factors, const SweepPose& pose,
-                                           const FeatureCost& cost);
+  LinearSystem6 linearize_features(const std::vector<FeatureFactor>& factors, const SweepPose& pose,
+                                   const FeatureCost& cost);
 };
 
 }  // namespace canyon
