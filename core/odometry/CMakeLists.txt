@@ -13,4 +13,5 @@ target_sources(canyon_core PRIVATE
   run_accuracy.cpp
   run_outputs.cpp
   run_sequence.cpp
+  scan_to_scan.cpp
 )

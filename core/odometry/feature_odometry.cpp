@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/odometry/frame_health.hpp"
+#include "core/odometry/scan_to_scan.hpp"
 #include "core/registration/methods.hpp"
 #include "core/types/error.hpp"
 
@@ -14,9 +15,6 @@ using features::FeatureCloud;
 using mapping::FeatureClass;
 
 bool usable(const Eigen::Isometry3d& T) { return T.matrix().allFinite(); }
-
-// Every point as if measured at the sweep's end: the rigid case.
-void make_rigid(FeatureCloud& c) { std::fill(c.s.begin(), c.s.end(), 1.0f); }
 
 // loam_velodyne's TransformToEnd: p_end = T_start_end^-1 T(s) p.
 void move_to_end(FeatureCloud& c, const Eigen::Isometry3d& T_start_end) {
@@ -82,33 +80,8 @@ void FeatureOdometry::set_initial_motion(const Eigen::Isometry3d& T_first_second
 }
 
 FeatureOdometry::Odometry FeatureOdometry::scan_to_scan(features::FeatureSet& f, FrameResult& r) {
-  Odometry out{last_motion_, {}};
-  if (last_corners_->size() <= variant_.min_last_corners || last_surfaces_->size() <= variant_.min_last_surfaces) {
-    r.odometry_stop = "skipped: the last frame has " + std::to_string(last_corners_->size()) + " less-sharp and " +
-                      std::to_string(last_surfaces_->size()) + " less-flat points (needs more than " +
-                      std::to_string(variant_.min_last_corners) + " and " +
-                      std::to_string(variant_.min_last_surfaces) + "); kept the prediction";
-    return out;
-  }
-  const features::ScanMatcher edges(FeatureFactorKind::kLine, f.sharp, *last_corners_, variant_.scan_match);
-  const features::ScanMatcher planes(FeatureFactorKind::kPlane, f.flat, *last_surfaces_, variant_.scan_match);
-  if (variant_.two_step_odometry) {
-    // LeGO-LOAM: the ground's planes fix roll, pitch and z, then the edges yaw, x and y.
-    FeatureSolverParams ground = variant_.odometry, edge = variant_.odometry;
-    ground.free = {true, true, false, false, false, true};
-    edge.free = {false, false, true, true, true, false};
-    const RegistrationResult first = align_features(backend_, {&planes}, last_motion_, ground);
-    const Eigen::Isometry3d after_ground = usable(first.T_target_source) ? first.T_target_source : last_motion_;
-    out.result = align_features(backend_, {&edges}, after_ground, edge);
-    out.result.stop = "ground: " + first.stop + "; edges: " + out.result.stop;
-  } else {
-    out.result = align_features(backend_, {&edges, &planes}, last_motion_, variant_.odometry);
-  }
-  if (!usable(out.result.T_target_source)) {
-    out.result.T_target_source = last_motion_;
-    out.result.converged = false;
-    out.result.stop = "non-finite pose, kept the prediction";
-  }
+  Odometry out;
+  out.result = match_last_frame(backend_, variant_, f, *last_corners_, *last_surfaces_, last_motion_);
   out.T_start_end = out.result.T_target_source;
   r.odometry_stop = out.result.stop;
   return out;
