@@ -118,6 +118,7 @@ json to_json(const OdometryParams& p) {
                   {"min_translation_conditioning", p.health.min_translation_conditioning}}},
       {"recovery", {{"enabled", p.recovery.enabled}, {"coarse_leaf", p.recovery.coarse_leaf},
                     {"yaw_offsets_deg", p.recovery.yaw_offsets_deg},
+                    {"tilt_offsets_deg", p.recovery.tilt_offsets_deg},
                     {"coarse_iterations", p.recovery.coarse_iterations}}},
       {"loam", {{"fixed", p.loam.fixed}, {"lidar", p.loam.lidar}, {"startup_frames", p.loam.startup_frames},
                 {"deskew", p.loam.deskew},
@@ -207,10 +208,12 @@ void update_from_json(OdometryParams& p, const json& j, const std::string& sourc
   }
   if (j.contains("recovery")) {
     const json& r = j["recovery"];
-    reject_unknown(r, {"enabled", "coarse_leaf", "yaw_offsets_deg", "coarse_iterations"}, source, "recovery.");
+    reject_unknown(r, {"enabled", "coarse_leaf", "yaw_offsets_deg", "tilt_offsets_deg", "coarse_iterations"}, source,
+                   "recovery.");
     read(r, "enabled", p.recovery.enabled, source, "recovery.");
     read(r, "coarse_leaf", p.recovery.coarse_leaf, source, "recovery.");
     read(r, "yaw_offsets_deg", p.recovery.yaw_offsets_deg, source, "recovery.");
+    read(r, "tilt_offsets_deg", p.recovery.tilt_offsets_deg, source, "recovery.");
     read(r, "coarse_iterations", p.recovery.coarse_iterations, source, "recovery.");
   }
   if (j.contains("loam")) {
@@ -266,6 +269,9 @@ void validate(const OdometryParams& p) {
     fail("recovery.coarse_leaf must be in (0, 100] m");
   for (double yaw : p.recovery.yaw_offsets_deg) {
     if (!(std::abs(yaw) <= 180.0)) fail("recovery.yaw_offsets_deg must lie in [-180, 180]");
+  }
+  for (double tilt : p.recovery.tilt_offsets_deg) {
+    if (!(std::abs(tilt) <= 90.0)) fail("recovery.tilt_offsets_deg must lie in [-90, 90]");
   }
   if (p.recovery.coarse_iterations < 1) fail("recovery.coarse_iterations must be >= 1");
   if (p.ndt.search != "default") parse_ndt_search(p.ndt.search);

@@ -8,9 +8,9 @@
 namespace canyon {
 namespace {
 
-std::string yaw_name(double deg) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "travel, yaw %+g deg", deg);
+std::string turn_name(const char* axis, double deg) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "travel, %s %+g deg", axis, deg);
   return buf;
 }
 
@@ -25,13 +25,17 @@ bool better_registration(const RegistrationResult& a, const RegistrationResult& 
 std::vector<Hypothesis> recovery_hypotheses(const Eigen::Isometry3d& T_target_last, const Eigen::Isometry3d& motion,
                                             const RecoveryParams& params) {
   std::vector<Hypothesis> out{{T_target_last, "zero motion"}, {T_target_last * motion, "prediction"}};
-  std::vector<double> yaws{0.0};
-  yaws.insert(yaws.end(), params.yaw_offsets_deg.begin(), params.yaw_offsets_deg.end());
-  for (double deg : yaws) {
-    Eigen::Isometry3d travel = Eigen::Isometry3d::Identity();
-    travel.translation() = motion.linear().transpose() * motion.translation();  // the world direction kept
-    travel.linear() = Eigen::AngleAxisd(deg * M_PI / 180.0, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-    out.push_back({T_target_last * travel, yaw_name(deg)});
+  auto travel = [&](const Eigen::Vector3d& axis, double deg, const char* name) {
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    T.translation() = motion.linear().transpose() * motion.translation();  // the world direction kept
+    T.linear() = Eigen::AngleAxisd(deg * M_PI / 180.0, axis).toRotationMatrix();
+    out.push_back({T_target_last * T, turn_name(name, deg)});
+  };
+  travel(Eigen::Vector3d::UnitZ(), 0.0, "yaw");
+  for (double deg : params.yaw_offsets_deg) travel(Eigen::Vector3d::UnitZ(), deg, "yaw");
+  for (double deg : params.tilt_offsets_deg) {
+    travel(Eigen::Vector3d::UnitX(), deg, "roll");
+    travel(Eigen::Vector3d::UnitY(), deg, "pitch");
   }
   return out;
 }

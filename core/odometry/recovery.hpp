@@ -22,7 +22,8 @@ struct Hypothesis {
   std::string name;
 };
 
-// Zero motion, the prediction, and the prediction's travel at yaw 0 and at each of params.yaw_offsets_deg.
+// Zero motion, the prediction, and the prediction's travel at yaw 0, at each of params.yaw_offsets_deg, and
+// rolled and pitched by each of params.tilt_offsets_deg (a hand-held sensor tips as much as it turns).
 // The travel keeps its direction in the world: it is the motion's translation with the motion's own turn
 // undone, since a shaken sensor turns while the vehicle carrying it does not (a vehicle that turns is the
 // prediction's case). T_target_last: the last frame's pose in the target's frame; motion: the predicted

@@ -16,13 +16,14 @@ Eigen::Isometry3d pose(double yaw_deg, double x, double y) {
   return T;
 }
 
-TEST(RecoveryHypotheses, ZeroMotionThePredictionAndItsTravelAtEachYaw) {
+TEST(RecoveryHypotheses, ZeroMotionThePredictionAndItsTravelAtEachYawAndTilt) {
   RecoveryParams params;
   params.yaw_offsets_deg = {-30.0, 45.0};
+  params.tilt_offsets_deg = {-15.0};
   const Eigen::Isometry3d last = pose(10.0, 1.0, 2.0);
   const Eigen::Isometry3d motion = pose(25.0, 3.0, 0.5);
   const std::vector<Hypothesis> h = recovery_hypotheses(last, motion, params);
-  ASSERT_EQ(h.size(), 5u);
+  ASSERT_EQ(h.size(), 7u);
   EXPECT_EQ(h[0].name, "zero motion");
   EXPECT_TRUE(h[0].T_target_frame.isApprox(last));
   EXPECT_EQ(h[1].name, "prediction");
@@ -37,6 +38,16 @@ TEST(RecoveryHypotheses, ZeroMotionThePredictionAndItsTravelAtEachYaw) {
     EXPECT_EQ(h[std::size_t(2 + i)].name, names[i]);
     EXPECT_TRUE(h[std::size_t(2 + i)].T_target_frame.isApprox(last * pose(yaws[i], travel.x(), travel.y()), 1e-12))
         << names[i];
+  }
+  // The same travel, rolled (about the sensor's x) and pitched (about its y).
+  const Eigen::Vector3d axes[] = {Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY()};
+  const char* tilts[] = {"travel, roll -15 deg", "travel, pitch -15 deg"};
+  for (int i = 0; i < 2; ++i) {
+    Eigen::Isometry3d tilted = Eigen::Isometry3d::Identity();
+    tilted.linear() = Eigen::AngleAxisd(-15.0 * M_PI / 180.0, axes[i]).toRotationMatrix();
+    tilted.translation() = Eigen::Vector3d(travel.x(), travel.y(), 0.0);
+    EXPECT_EQ(h[std::size_t(5 + i)].name, tilts[i]);
+    EXPECT_TRUE(h[std::size_t(5 + i)].T_target_frame.isApprox(last * tilted, 1e-12)) << tilts[i];
   }
 }
 
