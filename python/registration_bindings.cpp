@@ -24,8 +24,7 @@ using namespace pybind11::literals;
 // Keyword arguments are the keys of a --config file (summary.json's "parameters"), e.g.
 // downsample={"leaf": 0.5}, max_correspondence_distance=2.0; unknown keys are InputErrors naming them.
 OdometryParams params_from(const std::string& method, const py::kwargs& kwargs, const std::string& source) {
-  OdometryParams params;
-  params.method = method;
+  OdometryParams params = defaults_for(method);
   if (!kwargs.empty()) {
     const auto text = py::module_::import("json").attr("dumps")(kwargs, "allow_nan"_a = false).cast<std::string>();
     update_from_json(params, nlohmann::json::parse(text), source);

@@ -82,11 +82,7 @@ class Report {
   std::string text_;
 };
 
-OdometryParams params_for(const std::string& method) {
-  OdometryParams p;
-  p.method = method;
-  return p;
-}
+OdometryParams params_for(const std::string& method) { return defaults_for(method); }
 
 struct LatencyRun {
   Stats latency;

@@ -1,6 +1,7 @@
 target_sources(canyon_core PRIVATE
   accuracy.cpp
   deskew.cpp
+  feature_motion.cpp
   feature_odometry.cpp
   feature_variant.cpp
   frame_health.cpp

@@ -89,6 +89,14 @@ const char* ndt_search_name(NdtSearch search) {
   return "direct7";
 }
 
+OdometryParams defaults_for(const std::string& method) {
+  OdometryParams p;
+  p.method = find_method(method).name;
+  const std::string& own = find_method(method).defaults;
+  if (!own.empty()) update_from_json(p, json::parse(own), "the defaults of " + method);
+  return p;
+}
+
 json to_json(const OdometryParams& p) {
   return {
       {"method", p.method},

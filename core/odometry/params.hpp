@@ -83,6 +83,10 @@ struct OdometryParams {
   LoamParams loam;
 };
 
+// The parameters a run of `method` starts from: the defaults above with the method's own settings over them
+// (Method::defaults: hybrid's scan-to-model, deskew and robust kernel). InputError for an unknown method.
+OdometryParams defaults_for(const std::string& method);
+
 nlohmann::json to_json(const OdometryParams& params);
 // Keys present in `j` override `params`; an unknown key or a wrong type is an InputError naming `source`.
 void update_from_json(OdometryParams& params, const nlohmann::json& j, const std::string& source);

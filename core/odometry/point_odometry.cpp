@@ -6,6 +6,7 @@
 #include "core/math/se3.hpp"
 #include "core/odometry/deskew.hpp"
 #include "core/odometry/frame_health.hpp"
+#include "core/registration/methods.hpp"
 
 namespace canyon {
 namespace {
@@ -31,7 +32,10 @@ int periods_since_last_frame(double period, double last_period) {
 }  // namespace
 
 PointOdometry::PointOdometry(Backend& backend, const OdometryParams& params)
-    : params_(params), step_(backend, params), recovery_(backend, params) {}
+    : params_(params), step_(backend, params), recovery_(backend, params) {
+  const Method& method = find_method(params.method);
+  if (!method.coarse.empty()) coarse_ = std::make_unique<FeatureMotion>(backend, method.coarse, params.loam);
+}
 
 bool PointOdometry::is_new_keyframe(const Eigen::Isometry3d& T_world_frame) const {
   if (keyframes_.empty()) return true;
@@ -107,10 +111,16 @@ FrameResult PointOdometry::add_frame(const PointCloud& scan, double stamp) {
 
   // preprocess, features, optimize: the frame step, against the previous frame or the local map.
   const int steps = first ? 1 : periods_since_last_frame(period, last_period_);
-  Eigen::Isometry3d prediction = Eigen::Isometry3d::Identity();
-  if (!first) {
-    prediction = T_world_last_;
-    for (int k = 0; k < steps; ++k) prediction = prediction * velocity_;
+  Eigen::Isometry3d motion = Eigen::Isometry3d::Identity();  // constant velocity over the periods
+  for (int k = 0; k < steps && !first; ++k) motion = motion * velocity_;
+  Eigen::Isometry3d prediction = first ? Eigen::Isometry3d::Identity() : T_world_last_ * motion;
+  MotionEstimate coarse;
+  if (coarse_) {
+    // hybrid: the feature-wise motion from the constant-velocity guess is the prediction; the guess stays
+    // recovery's hypothesis.
+    coarse = coarse_->estimate(scan, motion);
+    r.odometry_stop = coarse.stop;
+    if (!first && coarse.matched) prediction = T_world_last_ * coarse.motion;
   }
   Stopwatch deskew_time;
   const PointCloud undistorted = deskewing ? deskew(scan, velocity_, last_period_, middle) : PointCloud();
@@ -120,6 +130,8 @@ FrameResult PointOdometry::add_frame(const PointCloud& scan, double stamp) {
   r.raw_points = frame.raw_points;
   r.points = frame.points;
   r.times = frame.times;
+  r.times.features += coarse.features_ms;
+  r.times.optimize += coarse.optimize_ms;
   r.times.preprocess += deskew_ms;
   // The motion is committed only once the frame is through, so a scan that throws leaves the odometry as it was.
   Eigen::Isometry3d T_world_frame = Eigen::Isometry3d::Identity();
@@ -134,11 +146,7 @@ FrameResult PointOdometry::add_frame(const PointCloud& scan, double stamp) {
       r.registration.stop = "non-finite pose";
     }
     r.health = assess_frame(r, true, params_.health, typical_inlier_ratio());
-    if (r.health.verdict == FrameVerdict::kFailed && params_.recovery.enabled) {
-      Eigen::Isometry3d motion = Eigen::Isometry3d::Identity();
-      for (int k = 0; k < steps; ++k) motion = motion * velocity_;
-      recover(r, *frame.cloud, motion);
-    }
+    if (r.health.verdict == FrameVerdict::kFailed && params_.recovery.enabled) recover(r, *frame.cloud, motion);
     if (r.health.verdict == FrameVerdict::kFailed) {
       // Neither the pose nor the motion of a lost frame is trusted: it keeps the prediction, the motion model
       // keeps the last good velocity, and the frame enters no target or map, unless the track is lost.
@@ -172,6 +180,7 @@ FrameResult PointOdometry::add_frame(const PointCloud& scan, double stamp) {
     T_report_track_ = T_report_track;
     reported_from_first_ = reported_from_first_ || reports_from_first;
     if (first) first_middle_ = middle;
+    if (coarse_) coarse_->advance();
   };
   if (keep_out) {
     commit_pose();

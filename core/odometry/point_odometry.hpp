@@ -1,12 +1,14 @@
 #pragma once
-// The point-wise methods' odometry (icp, gicp, vgicp, ndt, ndt-omp). One scan goes: deskew (optional) ->
-// the frame step (downsample, covariances, registration against the previous frame or the local map from
-// a constant-velocity guess) -> a health check, and recovery when it fails -> T_world_frame.
+// The point-wise methods' odometry (icp, gicp, vgicp, ndt, ndt-omp, hybrid). One scan goes: deskew (optional)
+// -> the frame step (downsample, covariances, registration against the previous frame or the local map from
+// a constant-velocity guess, or hybrid's feature-wise motion) -> a health check, and recovery when it fails
+// -> T_world_frame.
 #include <deque>
 #include <memory>
 #include <optional>
 
 #include "core/backend/backend.hpp"
+#include "core/odometry/feature_motion.hpp"
 #include "core/odometry/frame_step.hpp"
 #include "core/odometry/odometry_pipeline.hpp"
 #include "core/odometry/recovery.hpp"
@@ -36,6 +38,7 @@ class PointOdometry final : public OdometryPipeline {
   OdometryParams params_;
   FrameStep step_;
   Recovery recovery_;
+  std::unique_ptr<FeatureMotion> coarse_;  // hybrid's coarse step (Method::coarse)
   Trajectory trajectory_;
   // Poses are tracked where the sensor was mid-sweep when deskewing (core/odometry/deskew.hpp: sweep_middle),
   // at the stamp otherwise, and written out at the stamp; T_report_track_ makes the first frame's written

@@ -1,5 +1,6 @@
 #include "core/odometry/register_scans.hpp"
 
+#include "core/odometry/feature_motion.hpp"
 #include "core/odometry/feature_odometry.hpp"
 #include "core/odometry/frame_step.hpp"
 #include "core/registration/methods.hpp"
@@ -41,7 +42,17 @@ RegistrationResult register_scans(Backend& backend, const PointCloud& target, co
   const FrameStep step(backend, params);
   const FrameOutcome t = about(target_name, [&] { return step.run(target, nullptr, Eigen::Isometry3d::Identity()); });
   const auto target_structure = step.target(*t.cloud);
-  return about(source_name, [&] { return step.run(source, target_structure.get(), initial_guess).registration; });
+  Eigen::Isometry3d guess = initial_guess;
+  const Method& method = find_method(params.method);
+  if (!method.coarse.empty()) {
+    // hybrid: the point-wise registration starts where the feature-wise one of the pair ends.
+    FeatureMotion coarse(backend, method.coarse, params.loam);
+    coarse.estimate(target, Eigen::Isometry3d::Identity());
+    coarse.advance();
+    const MotionEstimate motion = coarse.estimate(source, initial_guess);
+    if (motion.matched) guess = motion.motion;
+  }
+  return about(source_name, [&] { return step.run(source, target_structure.get(), guess).registration; });
 }
 
 }  // namespace canyon

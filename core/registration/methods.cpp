@@ -58,6 +58,13 @@ const std::vector<Method>& registered_methods() {
        "outlier rejection",
        false, TargetKind::kKdTree, FactorKind::kPointToPoint, SolverKind::kGaussNewton, NdtSearch::kDirect7,
        {"loam"}, {"cpu"}, MethodFamily::kFeatureWise},
+      {"hybrid", "Sec. V's proposal: coarse feature-wise, fine point-wise",
+       "A-LOAM's scan-to-scan odometry on LIO-Mapping's features predicts each frame, VGICP refines it against "
+       "a local map of keyframes, with deskew and Huber 0.3",
+       true, TargetKind::kVoxelMap, FactorKind::kGicp, SolverKind::kGaussNewton, NdtSearch::kDirect7,
+       {"covariance", "voxel_resolution", "neighbor_voxels", "robust_kernel", "solver", "loam"}, all,
+       MethodFamily::kPointWise, "aloam-lio",
+       R"({"scan_to_model": true, "deskew": true, "robust_kernel": {"type": "huber", "scale": 0.3}})"},
   };
   return methods;
 }

@@ -29,6 +29,12 @@ struct Method {
   std::vector<std::string> parameters;  // the config keys it reads beyond downsample, deskew and keyframes
   std::vector<std::string> backends;    // the backends that run it (core/backend/backend_names.hpp)
   MethodFamily family = MethodFamily::kPointWise;
+  // A point-wise method whose odometry starts each frame from a feature-wise method's scan-to-scan motion
+  // (core/odometry/feature_motion.hpp) instead of the constant-velocity guess: that method's name, or empty.
+  std::string coarse;
+  // Parameters the method sets over OdometryParams' defaults, as a JSON object of its keys (defaults_for in
+  // core/odometry/params.hpp); a config file and the CLI's flags still override them. Empty for none.
+  std::string defaults;
 };
 
 const std::vector<Method>& registered_methods();

@@ -26,9 +26,7 @@ TEST(SimStationary, NoPhantomMotionWhileTheEgoWaits) {
   cpu::CpuBackend backend(2);
   for (const Method& method : registered_methods()) {
     if (!is_point_wise(method)) continue;
-    OdometryParams params;
-    params.method = method.name;
-    Odometry odometry(backend, params);
+    Odometry odometry(backend, defaults_for(method.name));
     Eigen::Isometry3d last = Eigen::Isometry3d::Identity();
     double worst_mm = 0.0, worst_deg = 0.0;
     for (std::size_t k = 0; k < frames.size(); ++k) {

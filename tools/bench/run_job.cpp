@@ -17,9 +17,10 @@ bool run_job(const BenchPlan& plan, const BenchJob& job, const std::filesystem::
   const std::filesystem::path dir = report_dir / job.dir;
   std::filesystem::remove(dir / "summary.json");
   std::filesystem::remove(dir / kFailedRunFile);
-  OdometryParams params = settings.params;
-  params.method = job.method;
   try {
+    OdometryParams params = defaults_for(job.method);
+    if (!settings.config.empty()) update_from_file(params, settings.config);
+    params.method = job.method;
     validate(params);
     auto backend = make_backend(parse_backend_kind(job.backend), settings.threads);
     RunOptions options;

@@ -10,7 +10,9 @@
 namespace canyon::bench {
 
 struct JobSettings {
-  OdometryParams params;  // the method is the job's
+  // Each job starts from its method's defaults (defaults_for), then this config file's keys, when given; the
+  // method is the job's.
+  std::filesystem::path config;
   int threads = 0;        // <= 0: OpenMP's default
   std::size_t max_frames = 0;
 };

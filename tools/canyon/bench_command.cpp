@@ -59,7 +59,12 @@ int run_bench(const BenchOptions& o) {
   const bench::BenchPlan plan = bench::make_plan(o.plan);
   print_skipped(plan);
   bench::JobSettings settings;
-  if (!o.config.empty()) update_from_file(settings.params, o.config);
+  settings.config = o.config;
+  // A bad config stops the bench before the first job rather than failing every one.
+  if (!o.config.empty()) {
+    OdometryParams checked;
+    update_from_file(checked, o.config);
+  }
   settings.threads = o.threads;
   settings.max_frames = o.max_frames;
 

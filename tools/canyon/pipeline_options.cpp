@@ -63,7 +63,10 @@ void add_pipeline_options(CLI::App& app, PipelineOptions& o) {
 }
 
 OdometryParams resolve_params(const PipelineOptions& o) {
+  // The method's own defaults first: the one named by --method, else by the config file, else gicp's.
   OdometryParams p;
+  if (!o.config.empty()) update_from_file(p, o.config);
+  p = defaults_for(o.method ? *o.method : p.method);
   if (!o.config.empty()) update_from_file(p, o.config);
   if (o.method) p.method = *o.method;
   if (o.leaf) p.downsample.leaf = *o.leaf;
