@@ -127,9 +127,9 @@ int main(int argc, char** argv) {
 
     const std::unique_ptr<canyon::Backend> backend =
         canyon::make_backend(canyon::parse_backend_kind(o.backend), o.threads);
-    canyon::OdometryParams params;
-    params.method = o.method;
-    params.scan_to_model = o.scan_to_model;
+    canyon::OdometryParams params = canyon::defaults_for(o.method);
+    params.scan_to_model = params.scan_to_model || o.scan_to_model;  // the method's default, or the flag
+    o.scan_to_model = params.scan_to_model;
     canyon::Odometry odometry(*backend, params);
 
     std::FILE* csv = std::fopen(o.csv.c_str(), "w");

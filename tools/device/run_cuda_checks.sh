@@ -52,5 +52,8 @@ if [[ "$what" == soak || "$what" == all ]]; then
     timeout 200 "$bin/bench_soak" --backend cuda --method $run --frames "$soak_frames" --every 100 --warmup 200 \
       --csv "$out/$name.csv" 2>&1 | tee "$out/$name.log" | tail -12 || status=1
   done
+  # hybrid on the GPU: its feature-wise coarse step on the host threads, VGICP on the device.
+  timeout 200 "$bin/bench_soak" --backend cuda --method hybrid --frames 600 --every 50 --warmup 200 \
+    --csv "$out/soak_hybrid.csv" 2>&1 | tee "$out/soak_hybrid.log" | tail -12 || status=1
 fi
 exit $status
