@@ -58,10 +58,16 @@ class CudaBackend final : public Backend {
   // calls made since the last take.
   void set_stage_timing(bool on);
   std::vector<StageTime> take_stage_times();
+
+  // The host threads core's host-side work may use beside the device (hybrid's coarse step, the feature
+  // front ends): 1 unless set.
+  int host_threads() const override { return host_threads_; }
+  void set_host_threads(int threads) { host_threads_ = threads > 0 ? threads : 1; }
   std::size_t device_bytes_in_use() const;
 
  private:
   std::shared_ptr<DeviceContext> ctx_;
+  int host_threads_ = 1;
 };
 
 }  // namespace canyon::cuda

@@ -1,5 +1,7 @@
 #include "tools/backends/backend_factory.hpp"
 
+#include <omp.h>
+
 #include <iostream>
 
 #include "core/types/error.hpp"
@@ -29,7 +31,9 @@ std::unique_ptr<Backend> make_backend(BackendKind kind, int threads) {
     return std::make_unique<cpu::CpuBackend>(threads);
   }
 #if CANYON_HAVE_CUDA
-  return cuda::make_cuda_backend();
+  auto cuda = std::make_unique<cuda::CudaBackend>(0, 0);
+  cuda->set_host_threads(threads > 0 ? threads : omp_get_max_threads());  // as the CPU backend counts them
+  return cuda;
 #else
   return std::make_unique<cpu::CpuBackend>(threads);
 #endif

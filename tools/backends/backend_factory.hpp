@@ -10,7 +10,8 @@
 namespace canyon {
 
 // kAuto picks the GPU when one is present and the CPU otherwise (with a notice on stderr).
-// kCuda without a usable GPU throws BackendError. `threads` <= 0 keeps OpenMP's default.
+// kCuda without a usable GPU throws BackendError. `threads` <= 0 keeps OpenMP's default; the CUDA backend
+// gets them for its host-side work (CudaBackend::host_threads).
 std::unique_ptr<Backend> make_backend(BackendKind kind, int threads = 0);
 bool cuda_backend_available(std::string* why_not = nullptr);
 
