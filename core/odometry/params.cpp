@@ -90,10 +90,10 @@ const char* ndt_search_name(NdtSearch search) {
 }
 
 OdometryParams defaults_for(const std::string& method) {
+  const Method& m = find_method(method);
   OdometryParams p;
-  p.method = find_method(method).name;
-  const std::string& own = find_method(method).defaults;
-  if (!own.empty()) update_from_json(p, json::parse(own), "the defaults of " + method);
+  p.method = m.name;
+  if (!m.defaults.empty()) update_from_json(p, json::parse(m.defaults), "the defaults of " + m.name);
   return p;
 }
 

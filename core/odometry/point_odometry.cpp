@@ -111,9 +111,10 @@ FrameResult PointOdometry::add_frame(const PointCloud& scan, double stamp) {
 
   // preprocess, features, optimize: the frame step, against the previous frame or the local map.
   const int steps = first ? 1 : periods_since_last_frame(period, last_period_);
-  Eigen::Isometry3d motion = Eigen::Isometry3d::Identity();  // constant velocity over the periods
-  for (int k = 0; k < steps && !first; ++k) motion = motion * velocity_;
-  Eigen::Isometry3d prediction = first ? Eigen::Isometry3d::Identity() : T_world_last_ * motion;
+  // Constant velocity over the periods; the first frame's pose and velocity are the identity.
+  Eigen::Isometry3d motion = Eigen::Isometry3d::Identity();
+  for (int k = 0; k < steps; ++k) motion = motion * velocity_;
+  Eigen::Isometry3d prediction = T_world_last_ * motion;
   MotionEstimate coarse;
   if (coarse_) {
     // hybrid: the feature-wise motion from the constant-velocity guess is the prediction; the guess stays
