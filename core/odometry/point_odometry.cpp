@@ -90,6 +90,28 @@ void PointOdometry::recover(FrameResult& r, const BackendCloud& cloud, const Eig
   r.health = {absolute.verdict, r.health.reason + "; no hypothesis matched more"};
 }
 
+void PointOdometry::refine_coarse(FrameResult& r, const PointCloud& scan, const BackendCloud& cloud,
+                                  const Eigen::Isometry3d& motion, Eigen::Isometry3d& prediction) {
+  const MotionEstimate coarse = coarse_->estimate(scan, motion);
+  r.odometry_stop = coarse.stop;
+  r.times.features += coarse.features_ms;
+  r.times.optimize += coarse.optimize_ms;
+  if (!coarse.matched) return;
+  prediction = T_world_last_ * coarse.motion;
+  Stopwatch time;
+  FrameResult candidate = r;
+  candidate.registration = step_.align(*target_, cloud, T_world_target_.inverse() * prediction);
+  r.times.optimize += time.lap();
+  if (!candidate.registration.T_target_source.matrix().allFinite()) return;
+  const FrameHealth health = assess_frame(candidate, true, params_.health, typical_inlier_ratio());
+  if (health.verdict == FrameVerdict::kFailed) return;
+  r.registration = std::move(candidate.registration);
+  r.health = r.health.verdict == FrameVerdict::kFailed
+                 ? FrameHealth{FrameVerdict::kRecovered, "from the feature-wise motion (" + r.health.reason + ")"}
+             : health.verdict == FrameVerdict::kOk ? health
+                                                   : FrameHealth{health.verdict, health.reason + ", from the feature-wise motion"};
+}
+
 double PointOdometry::typical_inlier_ratio() const {
   if (recent_inlier_ratios_.size() < 3) return 0.0;
   std::vector<double> v(recent_inlier_ratios_.begin(), recent_inlier_ratios_.end());
@@ -115,14 +137,6 @@ FrameResult PointOdometry::add_frame(const PointCloud& scan, double stamp) {
   Eigen::Isometry3d motion = Eigen::Isometry3d::Identity();
   for (int k = 0; k < steps; ++k) motion = motion * velocity_;
   Eigen::Isometry3d prediction = T_world_last_ * motion;
-  MotionEstimate coarse;
-  if (coarse_) {
-    // hybrid: the feature-wise motion from the constant-velocity guess is the prediction; the guess stays
-    // recovery's hypothesis.
-    coarse = coarse_->estimate(scan, motion);
-    r.odometry_stop = coarse.stop;
-    if (!first && coarse.matched) prediction = T_world_last_ * coarse.motion;
-  }
   Stopwatch deskew_time;
   const PointCloud undistorted = deskewing ? deskew(scan, velocity_, last_period_, middle) : PointCloud();
   const double deskew_ms = deskew_time.lap();
@@ -131,8 +145,6 @@ FrameResult PointOdometry::add_frame(const PointCloud& scan, double stamp) {
   r.raw_points = frame.raw_points;
   r.points = frame.points;
   r.times = frame.times;
-  r.times.features += coarse.features_ms;
-  r.times.optimize += coarse.optimize_ms;
   r.times.preprocess += deskew_ms;
   // The motion is committed only once the frame is through, so a scan that throws leaves the odometry as it was.
   Eigen::Isometry3d T_world_frame = Eigen::Isometry3d::Identity();
@@ -147,6 +159,7 @@ FrameResult PointOdometry::add_frame(const PointCloud& scan, double stamp) {
       r.registration.stop = "non-finite pose";
     }
     r.health = assess_frame(r, true, params_.health, typical_inlier_ratio());
+    if (r.health.verdict != FrameVerdict::kOk && coarse_) refine_coarse(r, scan, *frame.cloud, motion, prediction);
     if (r.health.verdict == FrameVerdict::kFailed && params_.recovery.enabled) recover(r, *frame.cloud, motion);
     if (r.health.verdict == FrameVerdict::kFailed) {
       // Neither the pose nor the motion of a lost frame is trusted: it keeps the prediction, the motion model
@@ -181,7 +194,7 @@ FrameResult PointOdometry::add_frame(const PointCloud& scan, double stamp) {
     T_report_track_ = T_report_track;
     reported_from_first_ = reported_from_first_ || reports_from_first;
     if (first) first_middle_ = middle;
-    if (coarse_) coarse_->advance();
+    if (coarse_) coarse_->advance(scan);
   };
   if (keep_out) {
     commit_pose();

@@ -1,7 +1,7 @@
 #pragma once
 // The point-wise methods' odometry (icp, gicp, vgicp, ndt, ndt-omp, hybrid). One scan goes: deskew (optional)
 // -> the frame step (downsample, covariances, registration against the previous frame or the local map from
-// a constant-velocity guess, or hybrid's feature-wise motion) -> a health check, and recovery when it fails
+// a constant-velocity guess) -> a health check; when it fails, hybrid's feature-wise motion, then recovery
 // -> T_world_frame.
 #include <deque>
 #include <memory>
@@ -32,13 +32,18 @@ class PointOdometry final : public OdometryPipeline {
   // A failed frame registered again from several hypotheses (core/odometry/recovery.hpp); r's registration
   // and health become the winner's when it passes the health check.
   void recover(FrameResult& r, const BackendCloud& cloud, const Eigen::Isometry3d& motion);
+  // hybrid, for a frame that failed or was degenerate from the constant-velocity guess: the feature-wise motion
+  // becomes the prediction (the pose a failed frame keeps, and what solution remapping holds in a degenerate
+  // direction), and the frame registered from it takes its place when it passes the health check.
+  void refine_coarse(FrameResult& r, const PointCloud& scan, const BackendCloud& cloud, const Eigen::Isometry3d& motion,
+                     Eigen::Isometry3d& prediction);
   // The median share of points matched by the last good frames; 0 before there are three.
   double typical_inlier_ratio() const;
 
   OdometryParams params_;
   FrameStep step_;
   Recovery recovery_;
-  std::unique_ptr<FeatureMotion> coarse_;  // hybrid's coarse step (Method::coarse)
+  std::unique_ptr<FeatureMotion> coarse_;  // hybrid's coarse step (Method::coarse), for frames that fail
   Trajectory trajectory_;
   // Poses are tracked where the sensor was mid-sweep when deskewing (core/odometry/deskew.hpp: sweep_middle),
   // at the stamp otherwise, and written out at the stamp; T_report_track_ makes the first frame's written

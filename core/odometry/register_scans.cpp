@@ -45,10 +45,10 @@ RegistrationResult register_scans(Backend& backend, const PointCloud& target, co
   Eigen::Isometry3d guess = initial_guess;
   const Method& method = find_method(params.method);
   if (!method.coarse.empty()) {
-    // hybrid: the point-wise registration starts where the feature-wise one of the pair ends.
+    // hybrid: a pair has no motion to predict from, so the point-wise registration starts where the
+    // feature-wise one ends.
     FeatureMotion coarse(backend, method.coarse, params.loam);
-    coarse.estimate(target, Eigen::Isometry3d::Identity());
-    coarse.advance();
+    coarse.advance(target);
     const MotionEstimate motion = coarse.estimate(source, initial_guess);
     if (motion.matched) guess = motion.motion;
   }

@@ -59,8 +59,9 @@ const std::vector<Method>& registered_methods() {
        false, TargetKind::kKdTree, FactorKind::kPointToPoint, SolverKind::kGaussNewton, NdtSearch::kDirect7,
        {"loam"}, {"cpu"}, MethodFamily::kFeatureWise},
       {"hybrid", "Sec. V's proposal: coarse feature-wise, fine point-wise",
-       "A-LOAM's scan-to-scan odometry on LIO-Mapping's features predicts each frame, VGICP refines it against "
-       "a local map of keyframes, with deskew and Huber 0.3",
+       "VGICP against a local map of keyframes, with deskew and Huber 0.3; a frame that fails or is degenerate "
+       "from the constant-velocity guess is predicted again by A-LOAM's scan-to-scan odometry on LIO-Mapping's "
+       "features and refined from there",
        true, TargetKind::kVoxelMap, FactorKind::kGicp, SolverKind::kGaussNewton, NdtSearch::kDirect7,
        {"covariance", "voxel_resolution", "neighbor_voxels", "robust_kernel", "solver", "loam"}, all,
        MethodFamily::kPointWise, "aloam-lio",

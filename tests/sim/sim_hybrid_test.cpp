@@ -1,12 +1,13 @@
-// hybrid, the paper's coarse-to-fine proposal (Sec. V): A-LOAM's scan-to-scan motion on LIO-Mapping's features
-// predicts each frame, VGICP refines it against the local map (core/odometry/feature_motion.hpp). On the drive
-// that broke every other configuration it loses no frame, and on a 10 Hz drive with traffic and motion
-// distortion its frame-to-frame error is below vgicp's and A-LOAM's.
+// hybrid, the paper's coarse-to-fine proposal (Sec. V): VGICP against the local map, and where a frame fails or is
+// degenerate from the constant-velocity guess, A-LOAM's scan-to-scan motion on LIO-Mapping's features predicts it
+// again (core/odometry/feature_motion.hpp). On the drive that broke every other configuration it loses no frame,
+// and on a 10 Hz drive with traffic and motion distortion its frame-to-frame error is below vgicp's and A-LOAM's.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "core/math/se3.hpp"
+#include "core/odometry/feature_motion.hpp"
 #include "core/odometry/odometry.hpp"
 #include "core/registration/methods.hpp"
 #include "cpu/cpu_backend.hpp"
@@ -45,7 +46,7 @@ Drive drive(const SimulationOptions& options, const OdometryParams& params, std:
   return d;
 }
 
-TEST(SimHybrid, TheRegistryEntryIsVgicpStartedFromAFeatureWiseMotion) {
+TEST(SimHybrid, TheRegistryEntryIsVgicpWithAFeatureWiseCoarseStep) {
   const Method& hybrid = find_method("hybrid");
   EXPECT_TRUE(is_point_wise(hybrid));
   EXPECT_EQ(hybrid.target, find_method("vgicp").target);
@@ -56,6 +57,33 @@ TEST(SimHybrid, TheRegistryEntryIsVgicpStartedFromAFeatureWiseMotion) {
   EXPECT_TRUE(p.deskew);
   EXPECT_EQ(p.robust_kernel.type, RobustKernelType::kHuber);
   EXPECT_EQ(defaults_for("vgicp").scan_to_model, OdometryParams{}.scan_to_model);
+}
+
+// The coarse step keeps the scans it was not asked about as they came: an estimate against such a scan extracts
+// its features then, and finds the very motion it finds when they were extracted with the scan's own estimate.
+TEST(SimHybrid, TheCoarseStepExtractsAKeptScanOnlyWhenAnEstimateNeedsIt) {
+  SimulationOptions options;
+  options.preset = Preset::kCanyon;
+  options.frames = 3;
+  options.seed = 2;
+  options.distortion = false;
+  Simulation sim(options);
+  const Frame f0 = sim.simulate_frame(0), f1 = sim.simulate_frame(1);
+  cpu::CpuBackend backend(2);
+  const std::string variant = find_method("hybrid").coarse;
+  const LoamParams loam = defaults_for("hybrid").loam;
+  FeatureMotion eager(backend, variant, loam), lazy(backend, variant, loam);
+  eager.estimate(f0.cloud, Eigen::Isometry3d::Identity());
+  eager.advance(f0.cloud);
+  lazy.advance(f0.cloud);
+  const MotionEstimate a = eager.estimate(f1.cloud, Eigen::Isometry3d::Identity());
+  const MotionEstimate b = lazy.estimate(f1.cloud, Eigen::Isometry3d::Identity());
+  ASSERT_TRUE(a.matched) << a.stop;
+  ASSERT_TRUE(b.matched) << b.stop;
+  EXPECT_EQ(a.motion.matrix(), b.motion.matrix());
+  const Eigen::Isometry3d error = (f0.record.pose.inverse() * f1.record.pose).inverse() * b.motion;
+  EXPECT_LT(translation_norm(error), 0.05);
+  EXPECT_LT(rotation_angle(error) * 180.0 / M_PI, 0.5);
 }
 
 // 2 Hz keyframes of a shaken, hand-held sensor in the canyon (seed 1: 20-50 deg between frames): frame 51's
@@ -72,12 +100,18 @@ TEST(SimHybrid, HandheldTwoHertzCanyonDriveLosesNoFrame) {
   OdometryParams params = defaults_for("hybrid");
   params.deskew = false;
   const Drive d = drive(options, params);
-  std::size_t matched = 0;
-  for (const FrameResult& f : d.frames) matched += f.odometry_stop == "schedule done" ? 1 : 0;
-  std::printf("hybrid, canyon seed 1 at 2 Hz: %zu of %zu frames failed, the coarse step ran on %zu\n", d.failed,
-              d.frames.size() - 1, matched);
+  std::size_t coarse = 0, saved = 0;
+  for (const FrameResult& f : d.frames) {
+    coarse += f.odometry_stop.empty() ? 0 : 1;
+    saved += f.health.reason.rfind("from the feature-wise motion", 0) == 0 ? 1 : 0;
+  }
+  std::printf("hybrid, canyon seed 1 at 2 Hz: %zu of %zu frames failed; the coarse step ran on %zu and saved %zu\n",
+              d.failed, d.frames.size() - 1, coarse, saved);
   EXPECT_EQ(d.failed, 0u);
-  EXPECT_GT(matched, d.frames.size() * 9 / 10);
+  // The coarse step runs only where the constant-velocity guess failed or was degenerate (most frames at 2 Hz);
+  // measured: it ran on 45 and 11 frames passed from its motion without recovery.
+  EXPECT_GT(coarse, d.frames.size() / 2);
+  EXPECT_GE(saved, 5u);
   for (const FrameResult& f : d.frames) EXPECT_NE(f.health.verdict, FrameVerdict::kFailed) << f.index;
 }
 
