@@ -36,11 +36,13 @@ struct HealthParams {
 // prediction and the predicted travel (its world direction kept) at 0, +-30 and +-60 deg of yaw lost 2-17 of
 // 354 frames where the prediction alone lost 262-271; +-30 alone lost 5-19, missing turns of 50 deg. Rolled and
 // pitched by +-15 deg as well, vgicp scan-to-model with Huber 0.3 lost 3 where it lost 5 (a turn mostly in roll
-// and pitch, canyon seed 1 frame 51, came back).
+// and pitch, canyon seed 1 frame 51, came back). The coarse alignment does not close 15 deg of yaw: a yaw
+// every 15 deg (+-15 and +-45 added) brought back canyon seed 1 frame 58, 16 deg from 0 and 14 from -30
+// (Geman-McClure 1, scan-to-scan: 4 -> 2 failed frames for gicp and vgicp; benchmarks/RESULTS.md).
 struct RecoveryParams {
   bool enabled = true;
   float coarse_leaf = 2.0f;                                       // m
-  std::vector<double> yaw_offsets_deg{-60.0, -30.0, 30.0, 60.0};  // about the sensor's z, beside 0
+  std::vector<double> yaw_offsets_deg{-60.0, -45.0, -30.0, -15.0, 15.0, 30.0, 45.0, 60.0};  // about z, beside 0
   std::vector<double> tilt_offsets_deg{-15.0, 15.0};  // roll (about x) and pitch (about y), at yaw 0
   int coarse_iterations = 30;
 };
