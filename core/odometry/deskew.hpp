@@ -10,14 +10,16 @@ namespace canyon {
 // `motion` is the sensor motion T_prev_cur over `frame_period` seconds; each point is moved to where the sensor
 // was `at` seconds after the stamp (0: the stamp itself). Points keep their order; a cloud without per-point
 // times is returned unchanged, and so is a point whose time is not finite or lies more than ten sweeps from the
-// stamp (it cannot be placed in the sweep).
-PointCloud deskew(const PointCloud& cloud, const Eigen::Isometry3d& motion, double frame_period, double at = 0.0);
+// stamp (it cannot be placed in the sweep). Each point is moved on its own, so the result is the same for any
+// number of `threads` (the backend's host threads).
+PointCloud deskew(const PointCloud& cloud, const Eigen::Isometry3d& motion, double frame_period, double at = 0.0,
+                  int threads = 1);
 
 // The middle of the cloud's usable point times, in seconds after the stamp; 0 without times. The odometry
 // undistorts each scan to it: a scan undistorted with a slightly wrong motion is then registered where the
 // sensor was mid-sweep, since the error's mean over the sweep vanishes there, while at the stamp the pose is
 // off by half of it, and on a map of keyframes that error feeds the next frame's motion and grows.
-double sweep_middle(const PointCloud& cloud, double frame_period);
+double sweep_middle(const PointCloud& cloud, double frame_period, int threads = 1);
 
 // The part of `motion` (over frame_period seconds, as above) covered in `seconds`: exp(log(motion) s / period).
 Eigen::Isometry3d motion_over(const Eigen::Isometry3d& motion, double seconds, double frame_period);

@@ -32,7 +32,7 @@ int periods_since_last_frame(double period, double last_period) {
 }  // namespace
 
 PointOdometry::PointOdometry(Backend& backend, const OdometryParams& params)
-    : params_(params), step_(backend, params), recovery_(backend, params) {
+    : params_(params), host_threads_(backend.host_threads()), step_(backend, params), recovery_(backend, params) {
   const Method& method = find_method(params.method);
   if (!method.coarse.empty()) coarse_ = std::make_unique<FeatureMotion>(backend, method.coarse, params.loam);
 }
@@ -129,7 +129,8 @@ FrameResult PointOdometry::add_frame(const PointCloud& scan, double stamp) {
   const double period = first ? last_period_ : stamp - trajectory_.stamps.back();
   const bool deskewing_wanted = params_.deskew && scan.has_time();
   const bool deskewing = deskewing_wanted && !first;
-  const double middle = deskewing_wanted ? sweep_middle(scan, last_period_) : 0.0;  // the tracked instant
+  // The tracked instant.
+  const double middle = deskewing_wanted ? sweep_middle(scan, last_period_, host_threads_) : 0.0;
 
   // preprocess, features, optimize: the frame step, against the previous frame or the local map.
   const int steps = first ? 1 : periods_since_last_frame(period, last_period_);
@@ -138,7 +139,8 @@ FrameResult PointOdometry::add_frame(const PointCloud& scan, double stamp) {
   for (int k = 0; k < steps; ++k) motion = motion * velocity_;
   Eigen::Isometry3d prediction = T_world_last_ * motion;
   Stopwatch deskew_time;
-  const PointCloud undistorted = deskewing ? deskew(scan, velocity_, last_period_, middle) : PointCloud();
+  const PointCloud undistorted =
+      deskewing ? deskew(scan, velocity_, last_period_, middle, host_threads_) : PointCloud();
   const double deskew_ms = deskew_time.lap();
   FrameOutcome frame = step_.run(deskewing ? undistorted : scan, first ? nullptr : target_.get(),
                                  T_world_target_.inverse() * prediction);
@@ -211,7 +213,8 @@ FrameResult PointOdometry::add_frame(const PointCloud& scan, double stamp) {
     // The scan was undistorted with the previous frame's motion; before it becomes a target or a keyframe,
     // undistort it again with its own, just estimated. Otherwise each target carries the last estimate's error
     // and the next registration inherits it (scan-to-scan on the canyon drive: RPE 26 mm against 12 mm).
-    cloud = step_.run(deskew(scan, velocity, motion_period, middle), nullptr, Eigen::Isometry3d::Identity()).cloud;
+    const PointCloud own = deskew(scan, velocity, motion_period, middle, host_threads_);
+    cloud = step_.run(own, nullptr, Eigen::Isometry3d::Identity()).cloud;
   }
   commit_pose();
   velocity_ = velocity;
@@ -227,9 +230,8 @@ FrameResult PointOdometry::add_frame(const PointCloud& scan, double stamp) {
       // frames registered to it (all of them, on a 10 Hz drive, until it leaves the window) would inherit the
       // distortion, and each keyframe after them the error.
       if (keyframes_.size() == 1) {
-        keyframes_.front().cloud =
-            step_.run(deskew(*first_scan_, velocity, motion_period, first_middle_), nullptr, Eigen::Isometry3d::Identity())
-                .cloud;
+        const PointCloud own = deskew(*first_scan_, velocity, motion_period, first_middle_, host_threads_);
+        keyframes_.front().cloud = step_.run(own, nullptr, Eigen::Isometry3d::Identity()).cloud;
         if (!becomes_target) rebuild_local_map();
       }
       first_scan_.reset();

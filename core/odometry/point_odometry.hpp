@@ -41,6 +41,7 @@ class PointOdometry final : public OdometryPipeline {
   double typical_inlier_ratio() const;
 
   OdometryParams params_;
+  int host_threads_;  // the backend's, for the deskew
   FrameStep step_;
   Recovery recovery_;
   std::unique_ptr<FeatureMotion> coarse_;  // hybrid's coarse step (Method::coarse), for frames that fail

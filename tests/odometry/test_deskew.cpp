@@ -90,5 +90,27 @@ TEST(Deskew, TheSweepsMiddleIsHalfwayThroughItsUsableTimes) {
   EXPECT_EQ(sweep_middle(c, 0.1), 0.0);
 }
 
+TEST(Deskew, EveryThreadCountGivesTheSamePointsAndMiddle) {
+  PointCloud c = sweep(100000);  // cut into blocks of at least 8192 points
+  c.time[777] = std::numeric_limits<float>::quiet_NaN();
+  c.time[54321] = 1e30f;
+  const Eigen::Isometry3d motion = turning_motion();
+  const double middle = sweep_middle(c, 0.1);
+  const PointCloud one = deskew(c, motion, 0.1, middle);
+  for (const int threads : {2, 3, 8}) {
+    EXPECT_EQ(sweep_middle(c, 0.1, threads), middle) << threads;
+    const PointCloud out = deskew(c, motion, 0.1, middle, threads);
+    ASSERT_EQ(out.size(), one.size());
+    std::size_t differ = 0;
+    for (std::size_t i = 0; i < out.size(); ++i) {
+      differ += out.points[i].x != one.points[i].x || out.points[i].y != one.points[i].y ||
+                out.points[i].z != one.points[i].z;
+    }
+    EXPECT_EQ(differ, 0u) << threads << " threads";
+  }
+  EXPECT_EQ(one.points[777].x, c.points[777].x);  // the broken times left their points as measured
+  EXPECT_GT(std::fabs(one.points[90000].y - c.points[90000].y), 0.01f);
+}
+
 }  // namespace
 }  // namespace canyon
