@@ -265,7 +265,7 @@ int main(int argc, char** argv) {
     report.line("| data | pipelines | frames/s | frame p50 ms | frame p99 ms |");
     report.line("|---|---|---|---|---|");
     for (const Dataset& d : sets) {
-      for (int p : {1, 2, 4, 8}) {
+      for (int p : {1, 2, 4, 8, 16}) {
         const auto [fps, s] = run_throughput(d, "vgicp", p, std::max(20, frames / 2));
         report.line("| %s | %d | %.0f | %.3f | %.3f |", d.name.c_str(), p, fps, s.p50, s.p99);
       }
