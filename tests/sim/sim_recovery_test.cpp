@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include "core/math/se3.hpp"
+#include "core/odometry/frame_health.hpp"
 #include "core/odometry/odometry.hpp"
+#include "core/odometry/recovery.hpp"
 #include "cpu/cpu_backend.hpp"
 #include "tools/sim/simulator.hpp"
 
@@ -83,6 +85,61 @@ TEST(SimRecovery, VgicpAndScanToModelLoseNoFrameEither) {
   for (const FrameResult& f : model.frames) {
     if (f.keyframe) EXPECT_NE(f.health.verdict, FrameVerdict::kFailed);
   }
+}
+
+// Canyon seed 1, frame 58 of the 60-frame 2 Hz drive: 16 deg of yaw from frame 57 after a turn of 18 deg the
+// other way, so the nearest hypotheses of a 30 deg grid (travel at yaw 0 and -30) start 14-16 deg away, which
+// the coarse alignment does not close. The 15 deg grid starts one within 1 deg (benchmarks/RESULTS.md, "A yaw
+// every 15 deg").
+TEST(SimRecovery, ATurnBetweenTheThirtyDegreeHypothesesIsFoundOnTheFifteenDegreeGrid) {
+  SimulationOptions options;
+  options.preset = Preset::kCanyon;
+  options.frames = 60;
+  options.seed = 1;
+  options.stride = 5;
+  options.handheld = true;
+  options.distortion = false;
+  Simulation sim(options);
+  const Frame f56 = sim.simulate_frame(56), f57 = sim.simulate_frame(57), f58 = sim.simulate_frame(58);
+  const Eigen::Isometry3d motion = f56.record.pose.inverse() * f57.record.pose;  // the last motion, exactly
+  const Eigen::Isometry3d truth = f57.record.pose.inverse() * f58.record.pose;
+  ASSERT_GT(rotation_angle(truth) * 180.0 / M_PI, 15.0);
+
+  cpu::CpuBackend backend(2);
+  OdometryParams params = defaults_for("gicp");
+  params.robust_kernel = {RobustKernelType::kGemanMcClure, 1.0f};
+  const FrameStep step(backend, params);
+  const FrameOutcome target = step.run(f57.cloud, nullptr, Eigen::Isometry3d::Identity());
+  const FrameOutcome source = step.run(f58.cloud, nullptr, Eigen::Isometry3d::Identity());
+  const auto fine_target = step.target(*target.cloud);
+  auto recover = [&](const RecoveryParams& recovery_params) {
+    OdometryParams p = params;
+    p.recovery = recovery_params;
+    Recovery recovery(backend, p);
+    recovery.set_target({{target.cloud.get(), to_rigidf(Eigen::Isometry3d::Identity())}});
+    FrameResult candidate;
+    candidate.points = source.points;
+    return recovery.run(step, *fine_target, *source.cloud,
+                        recovery_hypotheses(Eigen::Isometry3d::Identity(), motion, recovery_params),
+                        [&](const RegistrationResult& r) {
+                          candidate.registration = r;
+                          return assess_frame(candidate, true, params.health).verdict != FrameVerdict::kFailed;
+                        });
+  };
+  auto off = [&](const RecoveryOutcome& o) {
+    const Eigen::Isometry3d e = truth.inverse() * o.registration.T_target_source;
+    return translation_norm(e) > 0.2 || rotation_angle(e) * 180.0 / M_PI > 2.0;
+  };
+  const RecoveryOutcome fifteen = recover(RecoveryParams{});
+  std::printf("15 deg grid: %s, %d tried; ", fifteen.hypothesis.c_str(), fifteen.tried);
+  EXPECT_TRUE(fifteen.accepted) << fifteen.hypothesis;
+  EXPECT_FALSE(off(fifteen)) << fifteen.hypothesis;
+  RecoveryParams thirty;
+  thirty.yaw_offsets_deg = {-60.0, -30.0, 30.0, 60.0};
+  const RecoveryOutcome coarse_grid = recover(thirty);
+  std::printf("30 deg grid: %s, %d tried, %s\n", coarse_grid.hypothesis.c_str(), coarse_grid.tried,
+              coarse_grid.accepted ? "accepted" : "none accepted");
+  EXPECT_TRUE(!coarse_grid.accepted || off(coarse_grid)) << "the 30 deg grid finds it too: " << coarse_grid.hypothesis;
 }
 
 }  // namespace
