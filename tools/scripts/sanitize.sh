@@ -38,10 +38,12 @@ fi
 
 if [[ " $steps " == *" tsan "* ]]; then
   # Every method on the OpenMP backend, and core's host tasks (core/parallel): the k-d tree's parts, the
-  # range image's per-point passes, and the LOAM front end's scan lines and rings built side by side.
+  # range image's per-point passes, the LOAM front end's scan lines and rings built side by side, and the
+  # deskew's blocks of points.
   # ICP, and NDT on exact ranges, miss their accuracy bounds in this clang build, identically on one thread and
   # two (not a race; the GCC builds pass): left out here until that is understood.
-  tsan_tests=(test_synthetic_registration test_range_image test_kdtree test_host_tasks test_feature_extraction)
+  tsan_tests=(test_synthetic_registration test_range_image test_kdtree test_host_tasks test_feature_extraction
+    test_deskew)
   cmake -S "$root" -B "$root/build-tsan" "${common[@]}" -DCMAKE_CXX_COMPILER=clang++ -DCANYON_SANITIZE=thread >/dev/null
   cmake --build "$root/build-tsan" --parallel "$(nproc)" --target "${tsan_tests[@]}"
   for t in "${tsan_tests[@]}"; do
