@@ -7,6 +7,7 @@
 
 #include "core/io/sequence.hpp"
 #include "core/math/se3.hpp"
+#include "tests/sim/sim_test_support.hpp"
 #include "tests/support/test_data.hpp"
 #include "tools/sim/handheld_motion.hpp"
 #include "tools/sim/simulator.hpp"
@@ -15,13 +16,7 @@ namespace canyon::sim {
 namespace {
 
 SimulationOptions hard_motion(const std::filesystem::path& out) {
-  SimulationOptions options;
-  options.preset = Preset::kOpen;
-  options.frames = 16;
-  options.seed = 4;
-  options.stride = 5;
-  options.handheld = true;
-  options.distortion = false;
+  SimulationOptions options = test::handheld_two_hertz(Preset::kOpen, 16, 4);
   options.output = out;
   return options;
 }

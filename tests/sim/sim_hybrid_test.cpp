@@ -11,6 +11,7 @@
 #include "core/odometry/odometry.hpp"
 #include "core/registration/methods.hpp"
 #include "cpu/cpu_backend.hpp"
+#include "tests/sim/sim_test_support.hpp"
 #include "tools/sim/simulator.hpp"
 
 namespace canyon::sim {
@@ -90,13 +91,7 @@ TEST(SimHybrid, TheCoarseStepExtractsAKeptScanOnlyWhenAnEstimateNeedsIt) {
 // turn is mostly roll and pitch, which only the tilted hypotheses of recovery reach. The sweeps
 // are simulated rigid, so deskew is off, as for every method on them.
 TEST(SimHybrid, HandheldTwoHertzCanyonDriveLosesNoFrame) {
-  SimulationOptions options;
-  options.preset = Preset::kCanyon;
-  options.frames = 60;
-  options.seed = 1;
-  options.stride = 5;
-  options.handheld = true;
-  options.distortion = false;
+  const SimulationOptions options = test::handheld_two_hertz(Preset::kCanyon, 60, 1);
   OdometryParams params = defaults_for("hybrid");
   params.deskew = false;
   const Drive d = drive(options, params);

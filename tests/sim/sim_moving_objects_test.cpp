@@ -21,14 +21,7 @@ struct Pair {
 };
 
 std::vector<Pair> bus_pairs() {
-  SimulationOptions options;
-  options.preset = Preset::kOpen;
-  options.frames = 57;
-  options.seed = 2;
-  options.stride = 5;
-  options.handheld = true;
-  options.distortion = false;
-  Simulation sim(options);
+  Simulation sim(test::handheld_two_hertz(Preset::kOpen, 57, 2));
   std::vector<Pair> pairs;
   for (std::size_t k : {42, 56}) {
     Pair p{sim.simulate_frame(k - 1), sim.simulate_frame(k), {}};

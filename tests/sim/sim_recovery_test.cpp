@@ -8,6 +8,7 @@
 #include "core/odometry/odometry.hpp"
 #include "core/odometry/recovery.hpp"
 #include "cpu/cpu_backend.hpp"
+#include "tests/sim/sim_test_support.hpp"
 #include "tools/sim/simulator.hpp"
 
 namespace canyon::sim {
@@ -20,14 +21,7 @@ struct Drive {
 };
 
 Drive drive(const OdometryParams& params, std::size_t frames) {
-  SimulationOptions options;
-  options.preset = Preset::kOpen;
-  options.frames = frames;
-  options.seed = 3;
-  options.stride = 5;
-  options.handheld = true;
-  options.distortion = false;
-  Simulation sim(options);
+  Simulation sim(test::handheld_two_hertz(Preset::kOpen, frames, 3));
   cpu::CpuBackend backend(2);
   Odometry odometry(backend, params);
   Drive d;
@@ -92,14 +86,7 @@ TEST(SimRecovery, VgicpAndScanToModelLoseNoFrameEither) {
 // the coarse alignment does not close. The 15 deg grid starts one within 1 deg (benchmarks/RESULTS.md, "A yaw
 // every 15 deg").
 TEST(SimRecovery, ATurnBetweenTheThirtyDegreeHypothesesIsFoundOnTheFifteenDegreeGrid) {
-  SimulationOptions options;
-  options.preset = Preset::kCanyon;
-  options.frames = 60;
-  options.seed = 1;
-  options.stride = 5;
-  options.handheld = true;
-  options.distortion = false;
-  Simulation sim(options);
+  Simulation sim(test::handheld_two_hertz(Preset::kCanyon, 60, 1));
   const Frame f56 = sim.simulate_frame(56), f57 = sim.simulate_frame(57), f58 = sim.simulate_frame(58);
   const Eigen::Isometry3d motion = f56.record.pose.inverse() * f57.record.pose;  // the last motion, exactly
   const Eigen::Isometry3d truth = f57.record.pose.inverse() * f58.record.pose;

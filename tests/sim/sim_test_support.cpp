@@ -89,4 +89,15 @@ PointCloud static_points(const PointCloud& cloud) {
   return select(cloud, keep);
 }
 
+SimulationOptions handheld_two_hertz(Preset preset, std::size_t frames, uint64_t seed) {
+  SimulationOptions options;
+  options.preset = preset;
+  options.frames = frames;
+  options.seed = seed;
+  options.stride = 5;
+  options.handheld = true;
+  options.distortion = false;
+  return options;
+}
+
 }  // namespace canyon::sim::test

@@ -9,6 +9,7 @@
 #include "core/types/point_cloud.hpp"
 #include "tools/sim/ego_trajectory.hpp"
 #include "tools/sim/scene.hpp"
+#include "tools/sim/simulator.hpp"
 
 namespace canyon::sim::test {
 
@@ -23,6 +24,10 @@ class ConstantVelocityEgo : public EgoTrajectory {
   Eigen::Isometry3d start_;
   Eigen::Vector3d omega_, velocity_;
 };
+
+// The drives of benchmarks/recovery/hard_motion.sh: every 5th sweep (2 Hz keyframes) of a shaken, hand-held
+// sensor (20-50 deg between frames), simulated rigid (no motion distortion).
+SimulationOptions handheld_two_hertz(Preset preset, std::size_t frames, uint64_t seed);
 
 // The points of a simulated scan that lie on the static world (the `moving` flag clear).
 PointCloud static_points(const PointCloud& cloud);
