@@ -54,6 +54,29 @@ std::unique_ptr<BackendCloud> CpuBackend::upload(const PointCloud& cloud) {
   return std::make_unique<CpuCloud>(std::move(c));
 }
 
+std::unique_ptr<BackendCloud> CpuBackend::upload_sweep(const PointCloud& sweep) {
+  PointCloud c;
+  c.points = sweep.points;
+  c.time = sweep.time;
+  return std::make_unique<CpuCloud>(std::move(c));
+}
+
+std::unique_ptr<BackendCloud> CpuBackend::deskew(const BackendCloud& sweep, const DeskewTable& table) {
+  const PointCloud& in = *as_cpu(sweep).cloud;
+  PointCloud out;
+  out.points = in.points;
+  if (table.poses.empty() || !in.has_time()) return std::make_unique<CpuCloud>(std::move(out));
+  if (table.poses.size() != std::size_t(kDeskewSteps + 1)) {
+    throw BackendError("cpu backend: a deskew table of " + std::to_string(table.poses.size()) + " poses");
+  }
+  const std::ptrdiff_t n = std::ptrdiff_t(in.size());
+#pragma omp parallel for num_threads(threads_) schedule(static)
+  for (std::ptrdiff_t i = 0; i < n; ++i) {
+    out.points[i] = deskew_point(table.poses.data(), table.window, in.time[i], in.points[i]);
+  }
+  return std::make_unique<CpuCloud>(std::move(out));
+}
+
 PointCloud CpuBackend::download(const BackendCloud& cloud) { return *as_cpu(cloud).cloud; }
 
 std::unique_ptr<BackendCloud> CpuBackend::downsample(const BackendCloud& cloud, const DownsampleParams& params) {

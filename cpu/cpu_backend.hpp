@@ -13,6 +13,8 @@ class CpuBackend final : public Backend {
   int host_threads() const override { return threads_; }
 
   std::unique_ptr<BackendCloud> upload(const PointCloud& cloud) override;
+  std::unique_ptr<BackendCloud> upload_sweep(const PointCloud& sweep) override;
+  std::unique_ptr<BackendCloud> deskew(const BackendCloud& sweep, const DeskewTable& table) override;
   PointCloud download(const BackendCloud& cloud) override;
   std::unique_ptr<BackendCloud> downsample(const BackendCloud& cloud, const DownsampleParams& params) override;
   void estimate_covariances(BackendCloud& cloud, const CovarianceParams& params) override;

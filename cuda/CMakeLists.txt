@@ -3,6 +3,7 @@ add_library(canyon_cuda
   covariances.cu
   cuda_backend.cpp
   device_context.cpp
+  deskew.cu
   device_probe.cu
   downsample.cu
   knn.cu

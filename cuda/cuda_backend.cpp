@@ -10,6 +10,7 @@
 #include "cuda/check.hpp"
 #include "cuda/covariances.hpp"
 #include "cuda/cuda_types.hpp"
+#include "cuda/deskew.hpp"
 #include "cuda/device_probe.hpp"
 #include "cuda/downsample.hpp"
 #include "cuda/grid_search.hpp"
@@ -80,6 +81,12 @@ bool is_identity(const Rigidf& T) {
   return T.t.x == 0 && T.t.y == 0 && T.t.z == 0;
 }
 
+void check_indexable(std::size_t n) {
+  if (n > std::size_t(std::numeric_limits<int32_t>::max())) {
+    throw InputError("cuda backend: a cloud of " + std::to_string(n) + " points is more than it indexes");
+  }
+}
+
 template <typename T>
 std::vector<T> to_host(DeviceContext& ctx, const T* device, std::size_t n) {
   std::vector<T> out(n);
@@ -143,9 +150,7 @@ std::unique_ptr<BackendCloud> CudaBackend::upload(const PointCloud& cloud) {
   ctx_->make_current();
   StageScope stage(*ctx_, "upload");
   const std::size_t n = cloud.size();
-  if (n > std::size_t(std::numeric_limits<int32_t>::max())) {
-    throw InputError("cuda backend: a cloud of " + std::to_string(n) + " points is more than it indexes");
-  }
+  check_indexable(n);
   if (cloud.has_covariances() && cloud.covariances.size() != n) {
     throw InputError("cuda backend: the cloud has " + std::to_string(cloud.covariances.size()) +
                      " covariances for " + std::to_string(n) + " points");
@@ -160,6 +165,51 @@ std::unique_ptr<BackendCloud> CudaBackend::upload(const PointCloud& cloud) {
     copy_to_device(*ctx_, d.covariances.data(), cloud.covariances.data(), n * sizeof(Sym3f));
     d.with_covariances = true;
   }
+  return out;
+}
+
+std::unique_ptr<BackendCloud> CudaBackend::upload_sweep(const PointCloud& sweep) {
+  ctx_->make_current();
+  StageScope stage(*ctx_, "upload");
+  const std::size_t n = sweep.size();
+  check_indexable(n);
+  if (sweep.has_time() && sweep.time.size() != n) {
+    throw InputError("cuda backend: the sweep has " + std::to_string(sweep.time.size()) + " point times for " +
+                     std::to_string(n) + " points");
+  }
+  auto out = std::make_unique<CudaCloud>(ctx_);
+  CloudData& d = *out->data;
+  d.count = n;
+  d.points = DeviceBuffer<Vec3f>(ctx_, n, "the uploaded points");
+  if (!sweep.has_time()) {
+    copy_to_device(*ctx_, d.points.data(), sweep.points.data(), n * sizeof(Vec3f));
+    return out;
+  }
+  d.times = DeviceBuffer<float>(ctx_, n, "the uploaded point times");
+  copy_to_device(*ctx_, {{d.points.data(), sweep.points.data(), n * sizeof(Vec3f)},
+                         {d.times.data(), sweep.time.data(), n * sizeof(float)}});
+  return out;
+}
+
+std::unique_ptr<BackendCloud> CudaBackend::deskew(const BackendCloud& s, const DeskewTable& table) {
+  ctx_->make_current();
+  StageScope stage(*ctx_, "deskew");
+  const CudaCloud& sweep = as_cuda(s, ctx_.get());
+  const CloudData& in = *sweep.data;
+  auto out = std::make_unique<CudaCloud>(ctx_);
+  out->data->count = in.count;
+  out->radius = sweep.radius;
+  if (table.poses.empty() || in.times.size() < in.count) {
+    out->data->points = DeviceBuffer<Vec3f>(ctx_, in.count, "the deskewed points");
+    CANYON_CUDA_CHECK(cudaMemcpyAsync(out->data->points.data(), in.points.data(), in.count * sizeof(Vec3f),
+                                      cudaMemcpyDeviceToDevice, ctx_->stream()));
+    return out;
+  }
+  if (table.poses.size() != std::size_t(kDeskewSteps + 1)) {
+    throw BackendError("cuda backend: a deskew table of " + std::to_string(table.poses.size()) + " poses");
+  }
+  out->data->points =
+      deskew_points(ctx_, in.points.data(), in.times.data(), in.count, table.poses.data(), table.window);
   return out;
 }
 

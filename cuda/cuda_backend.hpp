@@ -41,6 +41,8 @@ class CudaBackend final : public Backend {
   std::string device_name() const;
 
   std::unique_ptr<BackendCloud> upload(const PointCloud& cloud) override;
+  std::unique_ptr<BackendCloud> upload_sweep(const PointCloud& sweep) override;
+  std::unique_ptr<BackendCloud> deskew(const BackendCloud& sweep, const DeskewTable& table) override;
   PointCloud download(const BackendCloud& cloud) override;
   std::unique_ptr<BackendCloud> downsample(const BackendCloud& cloud, const DownsampleParams& params) override;
   void estimate_covariances(BackendCloud& cloud, const CovarianceParams& params) override;

@@ -12,10 +12,12 @@
 
 namespace canyon::cuda {
 
-// Positions and, once estimated, covariances: shared with a k-d tree target built from the cloud as it is.
+// Positions and, once estimated, covariances (or, for a raw sweep, point times): shared with a k-d tree target
+// built from the cloud as it is.
 struct CloudData {
   DeviceBuffer<Vec3f> points;  // room for at least `count`
   DeviceBuffer<Sym3f> covariances;
+  DeviceBuffer<float> times;  // a sweep's (upload_sweep), else empty
   std::size_t count = 0;
   bool with_covariances = false;
 };

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/math/covariance.hpp"
+#include "core/math/deskew_point.hpp"
 #include "core/math/feature_factor.hpp"
 #include "core/math/linear_system.hpp"
 #include "core/math/ndt_factor.hpp"
@@ -42,6 +43,13 @@ struct DownsampleParams {
   float leaf = 0.25f;       // voxel edge in metres; <= 0 keeps every point
   float min_range = 0.0f;   // points at a range <= min_range are dropped (so (0,0,0) always is)
   float max_range = 1e9f;   // and points beyond max_range
+};
+
+// A sweep's motion as deskew() applies it: poses at kDeskewSteps + 1 instants evenly spaced over `window`
+// (core/math/deskew_point.hpp). Built by core/odometry/deskew.hpp.
+struct DeskewTable {
+  std::vector<Rigidf> poses;
+  DeskewWindow window;
 };
 
 struct CovarianceParams {
@@ -105,6 +113,11 @@ class Backend {
   virtual std::string name() const = 0;
 
   virtual std::unique_ptr<BackendCloud> upload(const PointCloud& cloud) = 0;
+  // A raw sweep: positions and the per-point times deskew() reads (a cloud without times gets none).
+  virtual std::unique_ptr<BackendCloud> upload_sweep(const PointCloud& sweep) = 0;
+  // The positions of a cloud from upload_sweep, each moved by deskew_point; a new cloud in the sweep's point
+  // order, positions only, so one upload serves every deskew of the sweep. An empty table moves nothing.
+  virtual std::unique_ptr<BackendCloud> deskew(const BackendCloud& sweep, const DeskewTable& table) = 0;
   // Positions and, when estimated, covariances.
   virtual PointCloud download(const BackendCloud& cloud) = 0;
 

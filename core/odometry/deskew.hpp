@@ -3,15 +3,20 @@
 // the scan's stamp is moved into the sensor frame `at` seconds after it by exp((tau - at) / dt * log(T_prev_cur)).
 #include <Eigen/Geometry>
 
+#include "core/backend/backend.hpp"
 #include "core/types/point_cloud.hpp"
 
 namespace canyon {
 
-// `motion` is the sensor motion T_prev_cur over `frame_period` seconds; each point is moved to where the sensor
-// was `at` seconds after the stamp (0: the stamp itself). Points keep their order; a cloud without per-point
-// times is returned unchanged, and so is a point whose time is not finite or lies more than ten sweeps from the
-// stamp (it cannot be placed in the sweep). Each point is moved on its own, so the result is the same for any
-// number of `threads` (the backend's host threads).
+// `motion` is the sensor motion T_prev_cur over `frame_period` seconds; each point is to be moved to where the
+// sensor was `at` seconds after the stamp (0: the stamp itself). The table spans the cloud's usable times (finite,
+// within ten sweeps of the stamp); it is empty when the cloud has none, and then moves nothing. The same for any
+// number of `threads` (the backend's host threads). Backend::deskew applies it where the sweep lives.
+DeskewTable deskew_table(const PointCloud& cloud, const Eigen::Isometry3d& motion, double frame_period,
+                         double at = 0.0, int threads = 1);
+
+// The table applied on the host: points keep their order and every attribute; a point whose time is not usable
+// is left where it is (it cannot be placed in the sweep).
 PointCloud deskew(const PointCloud& cloud, const Eigen::Isometry3d& motion, double frame_period, double at = 0.0,
                   int threads = 1);
 

@@ -48,10 +48,20 @@ FrameStep::FrameStep(Backend& backend, const OdometryParams& params)
 FrameOutcome FrameStep::run(const PointCloud& scan, const BackendTarget* target,
                             const Eigen::Isometry3d& guess) const {
   check_consistent(scan, "scan");
+  Stopwatch upload;
+  const std::unique_ptr<BackendCloud> raw = backend_.upload(scan);
+  const double upload_ms = upload.lap();
+  FrameOutcome out = run(*raw, target, guess);
+  out.times.preprocess += upload_ms;
+  return out;
+}
+
+FrameOutcome FrameStep::run(const BackendCloud& scan, const BackendTarget* target,
+                            const Eigen::Isometry3d& guess) const {
   FrameOutcome out;
   Stopwatch stage;
   out.raw_points = scan.size();
-  out.cloud = backend_.downsample(*backend_.upload(scan), params_.downsample);
+  out.cloud = backend_.downsample(scan, params_.downsample);
   out.points = out.cloud->size();
   require_points(method_, params_, out.points, out.raw_points);
   out.times.preprocess = stage.lap();

@@ -1,7 +1,7 @@
 #pragma once
 // The work of one frame, written once: odometry, `canyon register` and every benchmark call it, so what a
 // benchmark times is what the odometry runs.
-//   preprocess: upload, range filter, voxel downsampling;
+//   preprocess: upload (and deskew, by the odometry), range filter, voxel downsampling;
 //   features:   per-point covariances when the method needs them;
 //   optimize:   registration against the target from the guess (skipped when there is no target yet).
 // The target for the next frame (`map`) is built by target(); the keyframe policy stays with the caller.
@@ -31,6 +31,8 @@ class FrameStep {
 
   // Throws InputError when the scan is too small for the method after downsampling.
   FrameOutcome run(const PointCloud& scan, const BackendTarget* target, const Eigen::Isometry3d& guess) const;
+  // The same for a scan already in the backend (a deskewed sweep): preprocess starts at the range filter.
+  FrameOutcome run(const BackendCloud& scan, const BackendTarget* target, const Eigen::Isometry3d& guess) const;
   // The optimize stage alone: `cloud` (from run) registered to `target` from `guess`.
   RegistrationResult align(const BackendTarget& target, const BackendCloud& cloud, const Eigen::Isometry3d& guess) const;
   // The same from a recovery hypothesis rather than the motion model's prediction: no solution remapping, since a

@@ -32,7 +32,11 @@ int periods_since_last_frame(double period, double last_period) {
 }  // namespace
 
 PointOdometry::PointOdometry(Backend& backend, const OdometryParams& params)
-    : params_(params), host_threads_(backend.host_threads()), step_(backend, params), recovery_(backend, params) {
+    : params_(params),
+      backend_(backend),
+      host_threads_(backend.host_threads()),
+      step_(backend, params),
+      recovery_(backend, params) {
   const Method& method = find_method(params.method);
   if (!method.coarse.empty()) coarse_ = std::make_unique<FeatureMotion>(backend, method.coarse, params.loam);
 }
@@ -112,6 +116,12 @@ void PointOdometry::refine_coarse(FrameResult& r, const PointCloud& scan, const 
                                                    : FrameHealth{health.verdict, health.reason + ", from the feature-wise motion"};
 }
 
+std::unique_ptr<BackendCloud> PointOdometry::undistort(const PointCloud& scan, const BackendCloud& sweep,
+                                                       const Eigen::Isometry3d& motion, double period,
+                                                       double at) const {
+  return backend_.deskew(sweep, deskew_table(scan, motion, period, at, host_threads_));
+}
+
 double PointOdometry::typical_inlier_ratio() const {
   if (recent_inlier_ratios_.size() < 3) return 0.0;
   std::vector<double> v(recent_inlier_ratios_.begin(), recent_inlier_ratios_.end());
@@ -139,11 +149,15 @@ FrameResult PointOdometry::add_frame(const PointCloud& scan, double stamp) {
   for (int k = 0; k < steps; ++k) motion = motion * velocity_;
   Eigen::Isometry3d prediction = T_world_last_ * motion;
   Stopwatch deskew_time;
-  const PointCloud undistorted =
-      deskewing ? deskew(scan, velocity_, last_period_, middle, host_threads_) : PointCloud();
+  // The sweep goes to the backend once, with its point times: both of its deskews (with the predicted motion
+  // now, with its own if it becomes a target) run where it lives.
+  const std::unique_ptr<BackendCloud> sweep = deskewing ? backend_.upload_sweep(scan) : nullptr;
+  const std::unique_ptr<BackendCloud> undistorted =
+      deskewing ? undistort(scan, *sweep, velocity_, last_period_, middle) : nullptr;
   const double deskew_ms = deskew_time.lap();
-  FrameOutcome frame = step_.run(deskewing ? undistorted : scan, first ? nullptr : target_.get(),
-                                 T_world_target_.inverse() * prediction);
+  const BackendTarget* target = first ? nullptr : target_.get();
+  const Eigen::Isometry3d guess = T_world_target_.inverse() * prediction;
+  FrameOutcome frame = deskewing ? step_.run(*undistorted, target, guess) : step_.run(scan, target, guess);
   r.raw_points = frame.raw_points;
   r.points = frame.points;
   r.times = frame.times;
@@ -213,8 +227,8 @@ FrameResult PointOdometry::add_frame(const PointCloud& scan, double stamp) {
     // The scan was undistorted with the previous frame's motion; before it becomes a target or a keyframe,
     // undistort it again with its own, just estimated. Otherwise each target carries the last estimate's error
     // and the next registration inherits it (scan-to-scan on the canyon drive: RPE 26 mm against 12 mm).
-    const PointCloud own = deskew(scan, velocity, motion_period, middle, host_threads_);
-    cloud = step_.run(own, nullptr, Eigen::Isometry3d::Identity()).cloud;
+    cloud = step_.run(*undistort(scan, *sweep, velocity, motion_period, middle), nullptr,
+                      Eigen::Isometry3d::Identity()).cloud;
   }
   commit_pose();
   velocity_ = velocity;
@@ -230,8 +244,9 @@ FrameResult PointOdometry::add_frame(const PointCloud& scan, double stamp) {
       // frames registered to it (all of them, on a 10 Hz drive, until it leaves the window) would inherit the
       // distortion, and each keyframe after them the error.
       if (keyframes_.size() == 1) {
-        const PointCloud own = deskew(*first_scan_, velocity, motion_period, first_middle_, host_threads_);
-        keyframes_.front().cloud = step_.run(own, nullptr, Eigen::Isometry3d::Identity()).cloud;
+        const std::unique_ptr<BackendCloud> own =
+            undistort(*first_scan_, *backend_.upload_sweep(*first_scan_), velocity, motion_period, first_middle_);
+        keyframes_.front().cloud = step_.run(*own, nullptr, Eigen::Isometry3d::Identity()).cloud;
         if (!becomes_target) rebuild_local_map();
       }
       first_scan_.reset();

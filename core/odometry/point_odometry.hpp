@@ -39,9 +39,14 @@ class PointOdometry final : public OdometryPipeline {
                      Eigen::Isometry3d& prediction);
   // The median share of points matched by the last good frames; 0 before there are three.
   double typical_inlier_ratio() const;
+  // `sweep` (scan, uploaded with its point times) undistorted by `motion` over `period` to `at` seconds after
+  // the stamp, in the backend.
+  std::unique_ptr<BackendCloud> undistort(const PointCloud& scan, const BackendCloud& sweep,
+                                          const Eigen::Isometry3d& motion, double period, double at) const;
 
   OdometryParams params_;
-  int host_threads_;  // the backend's, for the deskew
+  Backend& backend_;
+  int host_threads_;  // the backend's, for the deskew table
   FrameStep step_;
   Recovery recovery_;
   std::unique_ptr<FeatureMotion> coarse_;  // hybrid's coarse step (Method::coarse), for frames that fail

@@ -5,12 +5,14 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
+#include <limits>
 
 #include "core/math/distance.hpp"
 #include "core/math/gicp_factor.hpp"
 #include "core/math/ndt_factor.hpp"
 #include "core/math/se3.hpp"
 #include "core/math/voxel_key.hpp"
+#include "core/odometry/deskew.hpp"
 #include "core/registration/euler_chart.hpp"
 #include "cpu/cpu_backend.hpp"
 #include "cpu/cpu_types.hpp"
@@ -52,6 +54,38 @@ TEST(CudaParity, DownsampledVoxelsMatchTheCpu) {
       std::printf("%-20s leaf %.2f: %6zu points from %6zu, max centroid difference %.2g m, %zu bit-identical\n",
                   scan.name.c_str(), p.leaf, a.size(), scan.cloud.size(), worst, identical);
     }
+  }
+}
+
+TEST(CudaParity, DeskewedSweepsMatchTheCpuBitForBit) {
+  CANYON_REQUIRE_GPU();
+  cpu::CpuBackend cpu;
+  cuda::CudaBackend gpu(0, 0);
+  Vector6d xi;
+  xi << 0.01, -0.02, 0.12, 1.2, 0.1, 0.02;  // a 10 Hz sweep turning 7 deg while driving 12 m/s
+  const Eigen::Isometry3d motion = se3_exp(xi);
+  for (const NamedScan& scan : test::parity_scans()) {
+    PointCloud sweep = scan.cloud;
+    if (!sweep.has_time()) {
+      for (std::size_t i = 0; i < sweep.size(); ++i) sweep.time.push_back(0.1f * float(i) / float(sweep.size()));
+    }
+    sweep.time[sweep.size() / 3] = std::numeric_limits<float>::quiet_NaN();  // left where it is
+    sweep.time[sweep.size() / 2] = 1e30f;
+    const DeskewTable table = deskew_table(sweep, motion, 0.1, 0.05, 4);
+    ASSERT_EQ(table.poses.size(), std::size_t(kDeskewSteps + 1)) << scan.name;
+    const PointCloud a = cpu.download(*cpu.deskew(*cpu.upload_sweep(sweep), table));
+    const PointCloud b = gpu.download(*gpu.deskew(*gpu.upload_sweep(sweep), table));
+    ASSERT_EQ(a.size(), sweep.size()) << scan.name;
+    ASSERT_EQ(b.size(), sweep.size()) << scan.name;
+    std::size_t identical = 0, moved = 0;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      identical += std::memcmp(&a.points[i], &b.points[i], sizeof(Vec3f)) == 0 ? 1 : 0;
+      moved += std::memcmp(&a.points[i], &sweep.points[i], sizeof(Vec3f)) != 0 ? 1 : 0;
+    }
+    EXPECT_EQ(identical, a.size()) << scan.name;
+    EXPECT_GT(moved, a.size() * 9 / 10) << scan.name;  // the comparison is of moved points
+    EXPECT_EQ(std::memcmp(&b.points[sweep.size() / 3], &sweep.points[sweep.size() / 3], sizeof(Vec3f)), 0);
+    std::printf("%-20s %6zu points deskewed, %zu bit-identical\n", scan.name.c_str(), a.size(), identical);
   }
 }
 

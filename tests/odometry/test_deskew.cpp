@@ -4,9 +4,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 #include "core/odometry/deskew.hpp"
+#include "cpu/cpu_backend.hpp"
 
 namespace canyon {
 namespace {
@@ -110,6 +112,37 @@ TEST(Deskew, EveryThreadCountGivesTheSamePointsAndMiddle) {
   }
   EXPECT_EQ(one.points[777].x, c.points[777].x);  // the broken times left their points as measured
   EXPECT_GT(std::fabs(one.points[90000].y - c.points[90000].y), 0.01f);
+}
+
+// The odometry deskews a sweep where it lives (Backend::deskew): on the CPU backend, every thread count moves each
+// point exactly as the host function does, broken times included, and an empty table moves nothing.
+TEST(Deskew, TheBackendMovesAnUploadedSweepAsTheHostFunctionDoes) {
+  PointCloud c = sweep(50000);
+  c.time[7] = std::numeric_limits<float>::quiet_NaN();
+  c.time[9] = std::numeric_limits<float>::infinity();
+  const Eigen::Isometry3d motion = turning_motion();
+  const double middle = sweep_middle(c, 0.1);
+  const PointCloud reference = deskew(c, motion, 0.1, middle);
+  for (const int threads : {1, 2, 3}) {
+    cpu::CpuBackend backend(threads);
+    const DeskewTable table = deskew_table(c, motion, 0.1, middle, threads);
+    ASSERT_EQ(table.poses.size(), std::size_t(kDeskewSteps + 1));
+    const PointCloud out = backend.download(*backend.deskew(*backend.upload_sweep(c), table));
+    ASSERT_EQ(out.size(), c.size());
+    std::size_t different = 0;
+    for (std::size_t i = 0; i < c.size(); ++i) {
+      different += std::memcmp(&out.points[i], &reference.points[i], sizeof(Vec3f)) != 0 ? 1 : 0;
+    }
+    EXPECT_EQ(different, 0u) << threads;
+    EXPECT_EQ(out.points[7].x, c.points[7].x);
+    const PointCloud unmoved = backend.download(*backend.deskew(*backend.upload_sweep(c), DeskewTable{}));
+    EXPECT_EQ(std::memcmp(unmoved.points.data(), c.points.data(), c.size() * sizeof(Vec3f)), 0);
+  }
+  PointCloud timeless = c;
+  timeless.time.clear();
+  EXPECT_TRUE(deskew_table(timeless, motion, 0.1).poses.empty());
+  timeless.time.assign(c.size(), std::numeric_limits<float>::quiet_NaN());
+  EXPECT_TRUE(deskew_table(timeless, motion, 0.1).poses.empty());  // no usable time at all
 }
 
 }  // namespace

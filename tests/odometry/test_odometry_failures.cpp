@@ -30,6 +30,10 @@ class DivergingBackend final : public Backend {
 
   std::string name() const override { return "diverging"; }
   std::unique_ptr<BackendCloud> upload(const PointCloud& cloud) override { return cpu_.upload(cloud); }
+  std::unique_ptr<BackendCloud> upload_sweep(const PointCloud& sweep) override { return cpu_.upload_sweep(sweep); }
+  std::unique_ptr<BackendCloud> deskew(const BackendCloud& sweep, const DeskewTable& table) override {
+    return cpu_.deskew(sweep, table);
+  }
   PointCloud download(const BackendCloud& cloud) override { return cpu_.download(cloud); }
   std::unique_ptr<BackendCloud> downsample(const BackendCloud& cloud, const DownsampleParams& params) override {
     return cpu_.downsample(cloud, params);
