@@ -14,7 +14,7 @@ class CpuCloud final : public BackendCloud {
   explicit CpuCloud(PointCloud c) : cloud(std::make_shared<PointCloud>(std::move(c))) {}
   std::size_t size() const override { return cloud->size(); }
   bool has_covariances() const override { return cloud->has_covariances(); }
-  std::shared_ptr<PointCloud> cloud;   // positions and covariances only, or positions and times (a sweep)
+  std::shared_ptr<PointCloud> cloud;   // positions, covariances once estimated, and a sweep's point times
   std::shared_ptr<const KdTree> tree;  // over cloud->points, built for the covariances and reused by targets
 };
 

@@ -18,10 +18,13 @@ PointCloud downsample(const PointCloud& cloud, const DownsampleParams& params, i
   const float max_sq = params.max_range * params.max_range;
   const int64_t n = int64_t(cloud.size());
   PointCloud out;
+  const bool times = cloud.has_time();
   if (params.leaf <= 0.0f) {
     for (int64_t i = 0; i < n; ++i) {
       const float r2 = squared_norm(cloud.points[i]);
-      if (r2 > min_sq && r2 <= max_sq) out.points.push_back(cloud.points[i]);
+      if (!(r2 > min_sq && r2 <= max_sq)) continue;
+      out.points.push_back(cloud.points[i]);
+      if (times) out.time.push_back(cloud.time[i]);
     }
     return out;
   }
@@ -42,14 +45,21 @@ PointCloud downsample(const PointCloud& cloud, const DownsampleParams& params, i
   // Sums in point order, whatever the thread count.
   sums.assign(g.keys.size(), Vec3d{0, 0, 0});
   counts.assign(g.keys.size(), 0);
+  std::vector<double>& time_sums = s.time_sums;
+  time_sums.assign(times ? g.keys.size() : 0, 0.0);
   for (int64_t i = 0; i < n; ++i) {
     const uint32_t v = g.voxel_of[i];
     if (v == kNoVoxel) continue;
     sums[v] = sums[v] + cast_v3<double>(cloud.points[i]);
+    if (times) time_sums[v] += double(cloud.time[i]);
     ++counts[v];
   }
   out.points.resize(g.keys.size());
   for (std::size_t v = 0; v < g.keys.size(); ++v) out.points[v] = cast_v3<float>((1.0 / counts[v]) * sums[v]);
+  if (times) {
+    out.time.resize(g.keys.size());
+    for (std::size_t v = 0; v < g.keys.size(); ++v) out.time[v] = float(time_sums[v] / counts[v]);
+  }
   return out;
 }
 

@@ -32,6 +32,7 @@ struct VoxelScratch {
   std::vector<Vec3d> sums;     // per voxel
   std::vector<Sym3d> moments;  // per voxel: covariance sums (VGICP) or scatter (NDT)
   std::vector<uint32_t> counts;
+  std::vector<double> time_sums;  // per voxel, downsampling a sweep with point times
   // group_by_voxel's own
   tsl::robin_map<uint64_t, uint32_t, VoxelKeyHash> slot_of;
   std::vector<std::pair<uint64_t, uint32_t>> slots;  // (key, slot) in order of first appearance

@@ -191,25 +191,44 @@ std::unique_ptr<BackendCloud> CudaBackend::upload_sweep(const PointCloud& sweep)
   return out;
 }
 
-std::unique_ptr<BackendCloud> CudaBackend::deskew(const BackendCloud& s, const DeskewTable& table) {
+std::unique_ptr<BackendCloud> CudaBackend::deskew(const BackendCloud& c, const DeskewTable& table) {
   ctx_->make_current();
   StageScope stage(*ctx_, "deskew");
-  const CudaCloud& sweep = as_cuda(s, ctx_.get());
-  const CloudData& in = *sweep.data;
-  auto out = std::make_unique<CudaCloud>(ctx_);
-  out->data->count = in.count;
-  out->radius = sweep.radius;
-  if (table.poses.empty() || in.times.size() < in.count) {
-    out->data->points = DeviceBuffer<Vec3f>(ctx_, in.count, "the deskewed points");
-    CANYON_CUDA_CHECK(cudaMemcpyAsync(out->data->points.data(), in.points.data(), in.count * sizeof(Vec3f),
-                                      cudaMemcpyDeviceToDevice, ctx_->stream()));
-    return out;
-  }
-  if (table.poses.size() != std::size_t(kDeskewSteps + 1)) {
+  const CudaCloud& cloud = as_cuda(c, ctx_.get());
+  const CloudData& in = *cloud.data;
+  const std::size_t n = in.count;
+  const bool moves = !table.poses.empty() && in.times.size() >= n;
+  if (moves && table.poses.size() != std::size_t(kDeskewSteps + 1)) {
     throw BackendError("cuda backend: a deskew table of " + std::to_string(table.poses.size()) + " poses");
   }
-  out->data->points =
-      deskew_points(ctx_, in.points.data(), in.times.data(), in.count, table.poses.data(), table.window);
+  auto out = std::make_unique<CudaCloud>(ctx_);
+  out->leaf = cloud.leaf;
+  out->radius = cloud.radius;
+  if (moves) {
+    for (const Rigidf& T : table.poses) out->radius = std::max(out->radius, moved_radius(T, cloud.radius));
+  }
+  CloudData& d = *out->data;
+  d.count = n;
+  d.points = DeviceBuffer<Vec3f>(ctx_, n, "the deskewed points");
+  if (in.with_covariances) {
+    d.covariances = DeviceBuffer<Sym3f>(ctx_, n, "the deskewed covariances");
+    d.with_covariances = true;
+  }
+  const cudaStream_t stream = ctx_->stream();
+  auto copy = [&](void* dst, const void* src, std::size_t bytes) {
+    if (bytes > 0) CANYON_CUDA_CHECK(cudaMemcpyAsync(dst, src, bytes, cudaMemcpyDeviceToDevice, stream));
+  };
+  if (in.times.size() >= n && n > 0) {
+    d.times = DeviceBuffer<float>(ctx_, n, "the deskewed point times");
+    copy(d.times.data(), in.times.data(), n * sizeof(float));
+  }
+  if (!moves) {
+    copy(d.points.data(), in.points.data(), n * sizeof(Vec3f));
+    if (in.with_covariances) copy(d.covariances.data(), in.covariances.data(), n * sizeof(Sym3f));
+    return out;
+  }
+  deskew_points(ctx_, in.points.data(), in.with_covariances ? in.covariances.data() : nullptr, in.times.data(), n,
+                table.poses.data(), table.window, d.points.data(), in.with_covariances ? d.covariances.data() : nullptr);
   return out;
 }
 
@@ -220,6 +239,7 @@ PointCloud CudaBackend::download(const BackendCloud& c) {
   PointCloud out;
   out.points = to_host(*ctx_, d.points.data(), d.count);
   if (d.with_covariances) out.covariances = to_host(*ctx_, d.covariances.data(), d.count);
+  if (d.times.size() >= d.count && d.count > 0) out.time = to_host(*ctx_, d.times.data(), d.count);
   return out;
 }
 
@@ -227,9 +247,11 @@ std::unique_ptr<BackendCloud> CudaBackend::downsample(const BackendCloud& c, con
   ctx_->make_current();
   StageScope stage(*ctx_, "downsample");
   const CudaCloud& cloud = as_cuda(c, ctx_.get());
-  DownsampledPoints d = cuda::downsample(ctx_, cloud.data->points.data(), cloud.size(), params);
+  const float* times = cloud.data->times.size() >= cloud.size() ? cloud.data->times.data() : nullptr;
+  DownsampledPoints d = cuda::downsample(ctx_, cloud.data->points.data(), times, cloud.size(), params);
   auto out = std::make_unique<CudaCloud>(ctx_);
   out->data->points = std::move(d.points);
+  out->data->times = std::move(d.times);
   out->data->count = d.count;
   out->leaf = params.leaf > 0.0f ? params.leaf : 0.0f;
   out->radius = std::min(cloud.radius, params.max_range);

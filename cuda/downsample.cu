@@ -22,23 +22,26 @@ __global__ void range_filter_keys(const Vec3f* points, uint32_t n, float min_sq,
   indices[i] = i;
 }
 
-// One thread per voxel, at the first entry of its run: the run is in point order, so the double sum adds
-// the points in the order the CPU backend adds them.
+// One thread per voxel, at the first entry of its run: the run is in point order, so the double sums add
+// the points (and a sweep's point times) in the order the CPU backend adds them.
 __global__ void voxel_centroids(const uint64_t* keys, const uint32_t* indices, const uint32_t* heads,
-                                const uint32_t* voxel_ids, uint32_t n, const Vec3f* points, Vec3f* centroids,
-                                HostScalars* host) {
+                                const uint32_t* voxel_ids, uint32_t n, const Vec3f* points, const float* times,
+                                Vec3f* centroids, float* mean_times, HostScalars* host) {
   const uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
   if (i >= n) return;
   if (i == n - 1) host->count = voxel_ids[i] + heads[i];
   if (!heads[i]) return;
   const uint64_t key = keys[i];
   Vec3d sum{0, 0, 0};
+  double time_sum = 0.0;
   uint32_t j = i;
   do {
     sum = sum + cast_v3<double>(points[indices[j]]);
+    if (times) time_sum += double(times[indices[j]]);
     ++j;
   } while (j < n && keys[j] == key);
   centroids[voxel_ids[i]] = cast_v3<float>((1.0 / (j - i)) * sum);
+  if (times) mean_times[voxel_ids[i]] = float(time_sum / double(j - i));
 }
 
 __global__ void mark_in_range(const Vec3f* points, uint32_t n, float min_sq, float max_sq, uint32_t* keep) {
@@ -47,18 +50,20 @@ __global__ void mark_in_range(const Vec3f* points, uint32_t n, float min_sq, flo
   keep[i] = in_range(points[i], min_sq, max_sq) ? 1u : 0u;
 }
 
-__global__ void compact_in_range(const Vec3f* points, const uint32_t* keep, const uint32_t* slots, uint32_t n,
-                                 Vec3f* out, HostScalars* host) {
+__global__ void compact_in_range(const Vec3f* points, const float* times, const uint32_t* keep, const uint32_t* slots,
+                                 uint32_t n, Vec3f* out, float* out_times, HostScalars* host) {
   const uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
   if (i >= n) return;
   if (i == n - 1) host->count = slots[i] + keep[i];
-  if (keep[i]) out[slots[i]] = points[i];
+  if (!keep[i]) return;
+  out[slots[i]] = points[i];
+  if (times) out_times[slots[i]] = times[i];
 }
 
 }  // namespace
 
-DownsampledPoints downsample(const std::shared_ptr<DeviceContext>& ctx, const Vec3f* points, std::size_t n,
-                             const DownsampleParams& params) {
+DownsampledPoints downsample(const std::shared_ptr<DeviceContext>& ctx, const Vec3f* points, const float* times,
+                             std::size_t n, const DownsampleParams& params) {
   DownsampledPoints out;
   if (n == 0) return out;
   const float min_sq = params.min_range * params.min_range;
@@ -66,6 +71,7 @@ DownsampledPoints downsample(const std::shared_ptr<DeviceContext>& ctx, const Ve
   const cudaStream_t stream = ctx->stream();
   const uint32_t count = uint32_t(n);
   out.points = DeviceBuffer<Vec3f>(ctx, n, "the downsampled points");
+  if (times) out.times = DeviceBuffer<float>(ctx, n, "the downsampled point times");
   DeviceBuffer<uint32_t> flags(ctx, n, "the downsampling flags");
   DeviceBuffer<uint32_t> slots(ctx, n, "the downsampling output slots");
 
@@ -73,8 +79,9 @@ DownsampledPoints downsample(const std::shared_ptr<DeviceContext>& ctx, const Ve
     mark_in_range<<<blocks_for(n), kThreads, 0, stream>>>(points, count, min_sq, max_sq, flags.data());
     CANYON_CUDA_CHECK_LAUNCH("mark_in_range");
     exclusive_sum(ctx, flags.data(), slots.data(), n);
-    compact_in_range<<<blocks_for(n), kThreads, 0, stream>>>(points, flags.data(), slots.data(), count,
-                                                             out.points.data(), ctx->device_scalars());
+    compact_in_range<<<blocks_for(n), kThreads, 0, stream>>>(points, times, flags.data(), slots.data(), count,
+                                                             out.points.data(), out.times.data(),
+                                                             ctx->device_scalars());
     CANYON_CUDA_CHECK_LAUNCH("compact_in_range");
   } else {
     KeyedIndices pairs{DeviceBuffer<uint64_t>(ctx, n, "the voxel keys"),
@@ -88,8 +95,8 @@ DownsampledPoints downsample(const std::shared_ptr<DeviceContext>& ctx, const Ve
     mark_runs(ctx, pairs.keys.data(), n, flags.data());
     exclusive_sum(ctx, flags.data(), slots.data(), n);
     voxel_centroids<<<blocks_for(n), kThreads, 0, stream>>>(pairs.keys.data(), pairs.indices.data(), flags.data(),
-                                                            slots.data(), count, points, out.points.data(),
-                                                            ctx->device_scalars());
+                                                            slots.data(), count, points, times, out.points.data(),
+                                                            out.times.data(), ctx->device_scalars());
     CANYON_CUDA_CHECK_LAUNCH("voxel_centroids");
   }
   ctx->synchronize();

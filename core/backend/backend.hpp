@@ -23,7 +23,7 @@
 
 namespace canyon {
 
-// A cloud resident in a backend: positions, and covariances once estimated.
+// A cloud resident in a backend: positions, covariances once estimated, and a sweep's point times.
 class BackendCloud {
  public:
   virtual ~BackendCloud() = default;
@@ -115,13 +115,15 @@ class Backend {
   virtual std::unique_ptr<BackendCloud> upload(const PointCloud& cloud) = 0;
   // A raw sweep: positions and the per-point times deskew() reads (a cloud without times gets none).
   virtual std::unique_ptr<BackendCloud> upload_sweep(const PointCloud& sweep) = 0;
-  // The positions of a cloud from upload_sweep, each moved by deskew_point; a new cloud in the sweep's point
-  // order, positions only, so one upload serves every deskew of the sweep. An empty table moves nothing.
-  virtual std::unique_ptr<BackendCloud> deskew(const BackendCloud& sweep, const DeskewTable& table) = 0;
-  // Positions and, when estimated, covariances.
+  // A new cloud, in the same point order, with each point of a cloud with times (a sweep, or a downsampled
+  // sweep) moved by deskew_point and its covariance, when estimated, by deskew_covariance; it keeps the times.
+  // An empty table, or a cloud without times, moves nothing.
+  virtual std::unique_ptr<BackendCloud> deskew(const BackendCloud& cloud, const DeskewTable& table) = 0;
+  // Positions, covariances when estimated, and point times when the cloud has them.
   virtual PointCloud download(const BackendCloud& cloud) = 0;
 
-  // Range filter, then one centroid per occupied voxel, ordered by voxel key (core/math/voxel_key.hpp).
+  // Range filter, then one centroid per occupied voxel, ordered by voxel key (core/math/voxel_key.hpp); a
+  // cloud with point times gives each centroid the mean time of its points, both summed in double in point order.
   virtual std::unique_ptr<BackendCloud> downsample(const BackendCloud& cloud, const DownsampleParams& params) = 0;
   // Exact k nearest neighbours (the point itself included, ties broken by index), then the covariance.
   virtual void estimate_covariances(BackendCloud& cloud, const CovarianceParams& params) = 0;

@@ -6,6 +6,7 @@
 #include <math.h>
 
 #include "core/math/rigid.hpp"
+#include "core/math/vec.hpp"
 
 namespace canyon {
 
@@ -30,9 +31,20 @@ CANYON_HD int deskew_step(float t, const DeskewWindow& w) {
   return int(s < 0 ? 0 : s > kDeskewSteps ? kDeskewSteps : s);
 }
 
-// `table` holds kDeskewSteps + 1 poses; a point whose time is not usable is left where it is.
+// The pose of the table that moves a point measured at t; -1 when t is not usable: the point (and its
+// covariance) is left where it is.
+CANYON_HD int deskew_pose(float t, const DeskewWindow& w) { return usable_time(t, w.limit) ? deskew_step(t, w) : -1; }
+
+// `table` holds kDeskewSteps + 1 poses.
 CANYON_HD Vec3f deskew_point(const Rigidf* table, const DeskewWindow& w, float t, Vec3f p) {
-  return usable_time(t, w.limit) ? apply(table[deskew_step(t, w)], p) : p;
+  const int k = deskew_pose(t, w);
+  return k < 0 ? p : apply(table[k], p);
+}
+
+// A downsampled sweep's covariance moves with its point (the voxel's mean time picks the pose).
+CANYON_HD Sym3f deskew_covariance(const Rigidf* table, const DeskewWindow& w, float t, const Sym3f& c) {
+  const int k = deskew_pose(t, w);
+  return k < 0 ? c : rotate(table[k].R, c);
 }
 
 }  // namespace canyon

@@ -59,25 +59,43 @@ Eigen::Isometry3d motion_over(const Eigen::Isometry3d& motion, double seconds, d
   return se3_exp(se3_log(motion) * (seconds / frame_period));
 }
 
-DeskewTable deskew_table(const PointCloud& cloud, const Eigen::Isometry3d& motion, double frame_period, double at,
-                         int threads) {
-  DeskewTable table;
-  if (!cloud.has_time() || !(frame_period > 0.0)) return table;
+std::optional<DeskewWindow> deskew_window(const PointCloud& cloud, double frame_period, int threads) {
+  if (!cloud.has_time() || !(frame_period > 0.0)) return std::nullopt;
   double tmin, tmax;
   time_span(cloud, frame_period, threads, tmin, tmax);
-  if (!(tmin <= tmax)) return table;  // no usable time at all
-  table.window = {tmin, std::max(tmax - tmin, 1e-9), usable_limit(frame_period)};
-  const Vector6d xi = se3_log(motion);
+  if (!(tmin <= tmax)) return std::nullopt;  // no usable time at all
+  return DeskewWindow{tmin, std::max(tmax - tmin, 1e-9), usable_limit(frame_period)};
+}
+
+DeskewTable redeskew_table(const DeskewWindow& window, const Eigen::Isometry3d& from, double from_period,
+                           const Eigen::Isometry3d& to, double to_period, double at, int threads) {
+  DeskewTable table;
+  table.window = window;
+  const Vector6d xi_from = se3_log(from), xi_to = se3_log(to);
+  const bool from_identity = xi_from.isZero(0.0);
   table.poses.resize(kDeskewSteps + 1);
   const std::size_t blocks = block_count(table.poses.size(), threads, 128);
   run_tasks(blocks, threads, [&](std::size_t b) {
     const Block r = block(table.poses.size(), blocks, b);
     for (std::size_t s = r.begin; s < r.end; ++s) {
-      const double tau = tmin + table.window.span * double(s) / kDeskewSteps;
-      table.poses[s] = to_rigidf(se3_exp(xi * ((tau - at) / frame_period)));
+      const double tau = window.tmin + window.span * double(s) / kDeskewSteps;
+      const Eigen::Isometry3d pose = se3_exp(xi_to * ((tau - at) / to_period));
+      table.poses[s] =
+          to_rigidf(from_identity ? pose : pose * se3_exp(xi_from * ((tau - at) / from_period)).inverse());
     }
   });
   return table;
+}
+
+DeskewTable deskew_table(const DeskewWindow& window, const Eigen::Isometry3d& motion, double frame_period, double at,
+                         int threads) {
+  return redeskew_table(window, Eigen::Isometry3d::Identity(), 1.0, motion, frame_period, at, threads);
+}
+
+DeskewTable deskew_table(const PointCloud& cloud, const Eigen::Isometry3d& motion, double frame_period, double at,
+                         int threads) {
+  const std::optional<DeskewWindow> window = deskew_window(cloud, frame_period, threads);
+  return window ? deskew_table(*window, motion, frame_period, at, threads) : DeskewTable{};
 }
 
 PointCloud deskew(const PointCloud& cloud, const Eigen::Isometry3d& motion, double frame_period, double at,

@@ -116,12 +116,6 @@ void PointOdometry::refine_coarse(FrameResult& r, const PointCloud& scan, const 
                                                    : FrameHealth{health.verdict, health.reason + ", from the feature-wise motion"};
 }
 
-std::unique_ptr<BackendCloud> PointOdometry::undistort(const PointCloud& scan, const BackendCloud& sweep,
-                                                       const Eigen::Isometry3d& motion, double period,
-                                                       double at) const {
-  return backend_.deskew(sweep, deskew_table(scan, motion, period, at, host_threads_));
-}
-
 double PointOdometry::typical_inlier_ratio() const {
   if (recent_inlier_ratios_.size() < 3) return 0.0;
   std::vector<double> v(recent_inlier_ratios_.begin(), recent_inlier_ratios_.end());
@@ -138,7 +132,10 @@ FrameResult PointOdometry::add_frame(const PointCloud& scan, double stamp) {
   const bool first = trajectory_.empty();
   const double period = first ? last_period_ : stamp - trajectory_.stamps.back();
   const bool deskewing_wanted = params_.deskew && scan.has_time();
-  const bool deskewing = deskewing_wanted && !first;
+  // The instants the deskew tables span: none when no point time is usable.
+  const std::optional<DeskewWindow> window =
+      deskewing_wanted ? deskew_window(scan, last_period_, host_threads_) : std::nullopt;
+  const bool deskewing = window && !first;
   // The tracked instant.
   const double middle = deskewing_wanted ? sweep_middle(scan, last_period_, host_threads_) : 0.0;
 
@@ -149,15 +146,15 @@ FrameResult PointOdometry::add_frame(const PointCloud& scan, double stamp) {
   for (int k = 0; k < steps; ++k) motion = motion * velocity_;
   Eigen::Isometry3d prediction = T_world_last_ * motion;
   Stopwatch deskew_time;
-  // The sweep goes to the backend once, with its point times: both of its deskews (with the predicted motion
-  // now, with its own if it becomes a target) run where it lives.
-  const std::unique_ptr<BackendCloud> sweep = deskewing ? backend_.upload_sweep(scan) : nullptr;
-  const std::unique_ptr<BackendCloud> undistorted =
-      deskewing ? undistort(scan, *sweep, velocity_, last_period_, middle) : nullptr;
+  // The sweep goes to the backend with its point times and is deskewed there; its downsampled cloud keeps each
+  // voxel's mean time, by which it is deskewed again when it becomes a target. The first sweep goes in as
+  // measured: there is no motion yet.
+  std::unique_ptr<BackendCloud> sweep = window ? backend_.upload_sweep(scan) : nullptr;
+  if (deskewing) sweep = backend_.deskew(*sweep, deskew_table(*window, velocity_, last_period_, middle, host_threads_));
   const double deskew_ms = deskew_time.lap();
   const BackendTarget* target = first ? nullptr : target_.get();
   const Eigen::Isometry3d guess = T_world_target_.inverse() * prediction;
-  FrameOutcome frame = deskewing ? step_.run(*undistorted, target, guess) : step_.run(scan, target, guess);
+  FrameOutcome frame = sweep ? step_.run(*sweep, target, guess) : step_.run(scan, target, guess);
   r.raw_points = frame.raw_points;
   r.points = frame.points;
   r.times = frame.times;
@@ -227,29 +224,29 @@ FrameResult PointOdometry::add_frame(const PointCloud& scan, double stamp) {
     // The scan was undistorted with the previous frame's motion; before it becomes a target or a keyframe,
     // undistort it again with its own, just estimated. Otherwise each target carries the last estimate's error
     // and the next registration inherits it (scan-to-scan on the canyon drive: RPE 26 mm against 12 mm).
-    cloud = step_.run(*undistort(scan, *sweep, velocity, motion_period, middle), nullptr,
-                      Eigen::Isometry3d::Identity()).cloud;
+    cloud = backend_.deskew(
+        *cloud, redeskew_table(*window, velocity_, last_period_, velocity, motion_period, middle, host_threads_));
   }
   commit_pose();
   velocity_ = velocity;
   last_period_ = motion_period;
   if (params_.scan_to_model) {
-    if (first && deskewing_wanted) first_scan_ = scan;
+    if (first) first_window_ = window;
     if (restart_) {
       keyframes_.clear();
-      first_scan_.reset();
+      first_window_.reset();
     }
-    if (!first && first_scan_) {
+    if (!first && first_window_) {
       // The first keyframe went in as measured, distorted by the motion that only now has an estimate: the
       // frames registered to it (all of them, on a 10 Hz drive, until it leaves the window) would inherit the
       // distortion, and each keyframe after them the error.
       if (keyframes_.size() == 1) {
-        const std::unique_ptr<BackendCloud> own =
-            undistort(*first_scan_, *backend_.upload_sweep(*first_scan_), velocity, motion_period, first_middle_);
-        keyframes_.front().cloud = step_.run(*own, nullptr, Eigen::Isometry3d::Identity()).cloud;
+        Keyframe& kf = keyframes_.front();
+        kf.cloud = backend_.deskew(*kf.cloud, deskew_table(*first_window_, velocity, motion_period, first_middle_,
+                                                           host_threads_));
         if (!becomes_target) rebuild_local_map();
       }
-      first_scan_.reset();
+      first_window_.reset();
     }
     r.times.map = stage.lap();
     if (becomes_target) {

@@ -39,10 +39,6 @@ class PointOdometry final : public OdometryPipeline {
                      Eigen::Isometry3d& prediction);
   // The median share of points matched by the last good frames; 0 before there are three.
   double typical_inlier_ratio() const;
-  // `sweep` (scan, uploaded with its point times) undistorted by `motion` over `period` to `at` seconds after
-  // the stamp, in the backend.
-  std::unique_ptr<BackendCloud> undistort(const PointCloud& scan, const BackendCloud& sweep,
-                                          const Eigen::Isometry3d& motion, double period, double at) const;
 
   OdometryParams params_;
   Backend& backend_;
@@ -67,9 +63,9 @@ class PointOdometry final : public OdometryPipeline {
   Eigen::Isometry3d T_world_target_ = Eigen::Isometry3d::Identity();
   std::deque<Keyframe> keyframes_;
   std::deque<double> recent_inlier_ratios_;
-  // Scan-to-model with deskew: the first scan as measured, until a motion is known to undistort it with. It is
-  // the first keyframe, and every frame up to a window of keyframes later registers to it.
-  std::optional<PointCloud> first_scan_;
+  // Scan-to-model with deskew: the first scan's deskew window, until a motion is known to undistort it with. It
+  // is the first keyframe, and every frame up to a window of keyframes later registers to it.
+  std::optional<DeskewWindow> first_window_;
   int failed_in_a_row_ = 0;
   bool restart_ = false;  // this frame restarts the track (kRestartAfterFailures)
 };

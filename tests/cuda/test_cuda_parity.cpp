@@ -86,6 +86,31 @@ TEST(CudaParity, DeskewedSweepsMatchTheCpuBitForBit) {
     EXPECT_GT(moved, a.size() * 9 / 10) << scan.name;  // the comparison is of moved points
     EXPECT_EQ(std::memcmp(&b.points[sweep.size() / 3], &sweep.points[sweep.size() / 3], sizeof(Vec3f)), 0);
     std::printf("%-20s %6zu points deskewed, %zu bit-identical\n", scan.name.c_str(), a.size(), identical);
+
+    // The odometry's target: the deskewed sweep downsampled (each voxel at its points' mean time), its
+    // covariances, then deskewed again with a newer motion.
+    auto cpu_cloud = cpu.downsample(*cpu.deskew(*cpu.upload_sweep(sweep), table), kOdometryDownsample);
+    auto gpu_cloud = gpu.downsample(*gpu.deskew(*gpu.upload_sweep(sweep), table), kOdometryDownsample);
+    cpu.estimate_covariances(*cpu_cloud, {10, CovarianceRegularization::kPlane});
+    gpu.estimate_covariances(*gpu_cloud, {10, CovarianceRegularization::kPlane});
+    const PointCloud da = cpu.download(*cpu_cloud);
+    const PointCloud db = gpu.download(*gpu_cloud);
+    ASSERT_EQ(da.size(), db.size()) << scan.name;
+    ASSERT_EQ(da.time.size(), da.size()) << scan.name;
+    ASSERT_EQ(db.time.size(), db.size()) << scan.name;
+    EXPECT_EQ(std::memcmp(da.time.data(), db.time.data(), da.size() * sizeof(float)), 0) << scan.name;
+    xi(5) += 0.01;
+    const DeskewTable again = redeskew_table(table.window, motion, 0.1, se3_exp(xi), 0.1, 0.05, 4);
+    const PointCloud ra = cpu.download(*cpu.deskew(*cpu_cloud, again));
+    const PointCloud rb = gpu.download(*gpu.deskew(*gpu_cloud, again));
+    ASSERT_EQ(rb.covariances.size(), ra.size()) << scan.name;
+    EXPECT_EQ(std::memcmp(ra.points.data(), rb.points.data(), ra.size() * sizeof(Vec3f)), 0) << scan.name;
+    EXPECT_EQ(std::memcmp(ra.covariances.data(), rb.covariances.data(), ra.size() * sizeof(Sym3f)), 0) << scan.name;
+    EXPECT_EQ(std::memcmp(ra.time.data(), rb.time.data(), ra.size() * sizeof(float)), 0) << scan.name;
+    EXPECT_NE(std::memcmp(ra.points.data(), da.points.data(), ra.size() * sizeof(Vec3f)), 0) << scan.name;
+    xi(5) -= 0.01;
+    std::printf("%-20s %6zu voxels: mean times, deskewed again with covariances, bit-identical\n", scan.name.c_str(),
+                ra.size());
   }
 }
 

@@ -4,9 +4,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <limits>
 
+#include "core/math/se3.hpp"
 #include "core/odometry/deskew.hpp"
 #include "cpu/cpu_backend.hpp"
 
@@ -143,6 +145,69 @@ TEST(Deskew, TheBackendMovesAnUploadedSweepAsTheHostFunctionDoes) {
   EXPECT_TRUE(deskew_table(timeless, motion, 0.1).poses.empty());
   timeless.time.assign(c.size(), std::numeric_limits<float>::quiet_NaN());
   EXPECT_TRUE(deskew_table(timeless, motion, 0.1).poses.empty());  // no usable time at all
+}
+
+// A downsampled sweep keeps each voxel's mean point time (summed in double in point order), which is what
+// deskewing it again reads.
+TEST(Deskew, ADownsampledSweepKeepsEachVoxelsMeanTime) {
+  PointCloud c;
+  // Three voxels of a 1 m grid, the middle one hit at two instants far apart (the seam of a sweep).
+  const float xs[] = {0.2f, 0.7f, 1.5f, 1.6f, 1.4f, 2.5f};
+  const float ts[] = {0.01f, 0.02f, 0.001f, 0.099f, 0.05f, 0.03f};
+  for (int i = 0; i < 6; ++i) {
+    c.points.push_back(Vec3f{xs[i] + 5.0f, 0.5f, 0.5f});
+    c.time.push_back(ts[i]);
+  }
+  cpu::CpuBackend backend(2);
+  const PointCloud down = backend.download(*backend.downsample(*backend.upload_sweep(c), {1.0f, 0.0f, 1e9f}));
+  ASSERT_EQ(down.size(), 3u);
+  ASSERT_EQ(down.time.size(), 3u);
+  EXPECT_EQ(down.time[0], float((double(ts[0]) + double(ts[1])) / 2.0));
+  EXPECT_EQ(down.time[1], float((double(ts[2]) + double(ts[3]) + double(ts[4])) / 3.0));
+  EXPECT_EQ(down.time[2], ts[5]);
+  // Without a leaf every point in range is kept with its own time.
+  const PointCloud all = backend.download(*backend.downsample(*backend.upload_sweep(c), {0.0f, 0.0f, 1e9f}));
+  ASSERT_EQ(all.time.size(), 6u);
+  for (int i = 0; i < 6; ++i) EXPECT_EQ(all.time[i], ts[i]);
+  // A cloud uploaded without times gets none.
+  EXPECT_FALSE(backend.download(*backend.downsample(*backend.upload(c), {1.0f, 0.0f, 1e9f})).has_time());
+}
+
+// A target is undistorted again with its own motion once that is estimated: redeskew_table takes points
+// deskewed with the predicted motion to where the new one puts them, as if the sweep had been deskewed with it
+// in the first place, and turns each covariance with its point.
+TEST(Deskew, DeskewingAgainWithANewerMotionIsDeskewingWithItFromTheStart) {
+  const PointCloud c = sweep(20000);
+  const Eigen::Isometry3d predicted = turning_motion();
+  Vector6d xi;
+  xi << 0.002, -0.001, 0.09, 1.1, 0.14, 0.01;  // the motion estimated after registration
+  const Eigen::Isometry3d estimated = se3_exp(xi);
+  const double middle = sweep_middle(c, 0.1);
+  const DeskewWindow window = *deskew_window(c, 0.1);
+  cpu::CpuBackend backend(2);
+  // Downsampling without a leaf keeps every point with its own time, so the comparison is point by point.
+  const DeskewTable predicted_table = deskew_table(window, predicted, 0.1, middle);
+  auto first = backend.downsample(*backend.deskew(*backend.upload_sweep(c), predicted_table), {0.0f, 0.0f, 1e9f});
+  backend.estimate_covariances(*first, {10, CovarianceRegularization::kPlane});
+  const PointCloud before = backend.download(*first);
+  const PointCloud again =
+      backend.download(*backend.deskew(*first, redeskew_table(window, predicted, 0.1, estimated, 0.1, middle)));
+  const PointCloud direct = deskew(c, estimated, 0.1, middle);
+  ASSERT_EQ(again.size(), c.size());
+  ASSERT_TRUE(again.has_covariances());
+  ASSERT_TRUE(again.has_time());
+  double worst = 0.0, moved = 0.0;
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    worst = std::max(worst, std::sqrt(double(squared_norm(again.points[i] - direct.points[i]))));
+    moved = std::max(moved, std::sqrt(double(squared_norm(again.points[i] - before.points[i]))));
+    const Sym3f& a = again.covariances[i];
+    const Sym3f& b = before.covariances[i];
+    // A rotation keeps the trace.
+    EXPECT_NEAR(a.xx + a.yy + a.zz, b.xx + b.yy + b.zz, 1e-5 * (b.xx + b.yy + b.zz)) << i;
+  }
+  std::printf("deskewed again: %.2g m from the direct deskew at most, points moved up to %.3f m\n", worst, moved);
+  EXPECT_LT(worst, 2e-5);  // float rounding of two composed poses on points 10 m away
+  EXPECT_GT(moved, 0.02);  // and the two motions really put the points apart
 }
 
 }  // namespace
