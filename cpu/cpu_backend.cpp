@@ -17,20 +17,27 @@ const CpuCloud& as_cpu(const BackendCloud& c) {
   return *p;
 }
 
-// The parts moved into the target frame, covariances rotated with them.
-PointCloud merge_parts(const std::vector<TargetPart>& parts, bool with_covariances) {
+// The parts moved into the target frame, covariances rotated with them. Each point has its own slot, so the
+// result is the same for any thread count.
+PointCloud merge_parts(const std::vector<TargetPart>& parts, bool with_covariances, int threads) {
   PointCloud merged;
   std::size_t total = 0;
   for (const auto& part : parts) total += part.cloud->size();
-  merged.points.reserve(total);
-  if (with_covariances) merged.covariances.reserve(total);
+  merged.points.resize(total);
+  if (with_covariances) merged.covariances.resize(total);
+  std::size_t offset = 0;
   for (const auto& part : parts) {
     const PointCloud& c = *as_cpu(*part.cloud).cloud;
-    const Rigidf& T = part.T_target_part;
-    for (std::size_t i = 0; i < c.size(); ++i) {
-      merged.points.push_back(apply(T, c.points[i]));
-      if (with_covariances) merged.covariances.push_back(rotate(T.R, c.covariances[i]));
+    const Rigidf T = part.T_target_part;
+    Vec3f* points = merged.points.data() + offset;
+    Sym3f* covariances = with_covariances ? merged.covariances.data() + offset : nullptr;
+    const std::ptrdiff_t n = std::ptrdiff_t(c.size());
+#pragma omp parallel for num_threads(threads) schedule(static)
+    for (std::ptrdiff_t i = 0; i < n; ++i) {
+      points[i] = apply(T, c.points[i]);
+      if (covariances) covariances[i] = rotate(T.R, c.covariances[i]);
     }
+    offset += c.size();
   }
   return merged;
 }
@@ -102,11 +109,11 @@ std::unique_ptr<BackendTarget> CpuBackend::build_target(const std::vector<Target
   if (params.kind == TargetKind::kVoxelMap) {
     if (!covariances) throw BackendError("cpu backend: a voxel map needs clouds with covariances");
     return std::make_unique<CpuVoxelMapTarget>(
-        build_voxel_map(merge_parts(parts, true), params.voxel_resolution, threads_), false);
+        build_voxel_map(merge_parts(parts, true, threads_), params.voxel_resolution, threads_), false);
   }
   if (params.kind == TargetKind::kNdtVoxelMap) {
     return std::make_unique<CpuVoxelMapTarget>(
-        build_ndt_voxel_map(merge_parts(parts, false), params.voxel_resolution, params.ndt, threads_), true);
+        build_ndt_voxel_map(merge_parts(parts, false, threads_), params.voxel_resolution, params.ndt, threads_), true);
   }
   // One cloud taken as it is (scan-to-scan odometry): share its points and the k-d tree of its covariances.
   if (parts.size() == 1 && is_identity(parts[0].T_target_part)) {
@@ -114,7 +121,7 @@ std::unique_ptr<BackendTarget> CpuBackend::build_target(const std::vector<Target
     auto tree = c.tree ? c.tree : std::make_shared<const KdTree>(c.cloud->points, threads_);
     return std::make_unique<CpuKdTreeTarget>(c.cloud, std::move(tree));
   }
-  auto merged = std::make_shared<const PointCloud>(merge_parts(parts, covariances));
+  auto merged = std::make_shared<const PointCloud>(merge_parts(parts, covariances, threads_));
   auto tree = std::make_shared<const KdTree>(merged->points, threads_);
   return std::make_unique<CpuKdTreeTarget>(std::move(merged), std::move(tree));
 }
