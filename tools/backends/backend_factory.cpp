@@ -21,7 +21,7 @@ bool cuda_backend_available(std::string* why_not) {
 #endif
 }
 
-std::unique_ptr<Backend> make_backend(BackendKind kind, int threads) {
+std::unique_ptr<Backend> make_backend(BackendKind kind, int threads, int device) {
   if (kind == BackendKind::kCpu) return std::make_unique<cpu::CpuBackend>(threads);
   std::string why;
   const bool gpu = cuda_backend_available(&why);
@@ -31,7 +31,7 @@ std::unique_ptr<Backend> make_backend(BackendKind kind, int threads) {
     return std::make_unique<cpu::CpuBackend>(threads);
   }
 #if CANYON_HAVE_CUDA
-  auto cuda = std::make_unique<cuda::CudaBackend>(0, 0);
+  auto cuda = std::make_unique<cuda::CudaBackend>(device, 0);
   cuda->set_host_threads(threads > 0 ? threads : omp_get_max_threads());  // as the CPU backend counts them
   return cuda;
 #else

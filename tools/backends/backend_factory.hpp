@@ -11,8 +11,10 @@ namespace canyon {
 
 // kAuto picks the GPU when one is present and the CPU otherwise (with a notice on stderr).
 // kCuda without a usable GPU throws BackendError. `threads` <= 0 keeps OpenMP's default; the CUDA backend
-// gets them for its host-side work (CudaBackend::host_threads).
-std::unique_ptr<Backend> make_backend(BackendKind kind, int threads = 0);
+// gets them for its host-side work (CudaBackend::host_threads). `device` is the GPU's index (kCuda, and kAuto
+// when it picks the GPU): one backend per device runs several GPUs in one process; an index the machine lacks
+// throws BackendError saying how many it has.
+std::unique_ptr<Backend> make_backend(BackendKind kind, int threads = 0, int device = 0);
 bool cuda_backend_available(std::string* why_not = nullptr);
 
 }  // namespace canyon

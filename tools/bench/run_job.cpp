@@ -22,7 +22,7 @@ bool run_job(const BenchPlan& plan, const BenchJob& job, const std::filesystem::
     if (!settings.config.empty()) update_from_file(params, settings.config);
     params.method = job.method;
     validate(params);
-    auto backend = make_backend(parse_backend_kind(job.backend), settings.threads);
+    auto backend = make_backend(parse_backend_kind(job.backend), settings.threads, settings.device);
     RunOptions options;
     options.max_frames = job_frames(plan, job, settings);
     // The report pairs a run's poses with the ground truth by position, which a skipped scan would shift.

@@ -14,6 +14,7 @@ struct JobSettings {
   // method is the job's.
   std::filesystem::path config;
   int threads = 0;        // <= 0: OpenMP's default
+  int device = 0;         // the GPU of the cuda runs
   std::size_t max_frames = 0;
 };
 

@@ -25,6 +25,7 @@ struct BenchOptions {
   bench::PlanRequest plan;
   std::string output, config;
   int threads = 0;
+  int device = 0;
   std::size_t max_frames = 0;
   double delta_meters = 0.0;
   bool no_figures = false;
@@ -66,6 +67,7 @@ int run_bench(const BenchOptions& o) {
     update_from_file(checked, o.config);
   }
   settings.threads = o.threads;
+  settings.device = o.device;
   settings.max_frames = o.max_frames;
 
   std::size_t total_frames = 0, frames_done = 0;
@@ -149,6 +151,7 @@ Command add_bench_command(CLI::App& app) {
   add_matrix_options(*sub, *o);
   add_report_options(*sub, *o);
   add_threads_option(*sub, o->threads, "CPU threads per run (default: OMP_NUM_THREADS or all cores)");
+  add_device_option(*sub, o->device);
   sub->add_option("--max-frames", o->max_frames, "stop each run after this many frames (0: all)")
       ->check(count_validator());
   sub->add_option("--config", o->config, "JSON parameter file for every run (e.g. a run's summary.json parameters)");

@@ -5,6 +5,7 @@
 #include <thread>
 
 #include "core/registration/methods.hpp"
+#include "core/types/error.hpp"
 
 namespace canyon::cli {
 namespace {
@@ -35,6 +36,17 @@ CLI::Option* add_threads_option(CLI::App& app, int& threads, const std::string& 
   });
 }
 
+CLI::Option* add_device_option(CLI::App& app, int& device) {
+  return app.add_option("--device", device, "the GPU for the cuda backend, by index (default 0, the first)")
+      ->check(count_validator());
+}
+
+void check_device(BackendKind kind, int device) {
+  if (kind == BackendKind::kCpu && device != 0) {
+    throw InputError("--device " + std::to_string(device) + " picks a GPU, but --backend cpu runs on the CPU");
+  }
+}
+
 void add_pipeline_options(CLI::App& app, PipelineOptions& o) {
   app.add_option("--method", o.method, "registration method (default gicp): " + method_list() +
                                             "; `canyon methods` describes them");
@@ -42,6 +54,7 @@ void add_pipeline_options(CLI::App& app, PipelineOptions& o) {
   for (const auto& b : backend_names()) backends += (backends.empty() ? "" : ", ") + b.name;
   app.add_option("--backend", o.backend, backends)->capture_default_str();
   add_threads_option(app, o.threads, "CPU threads (default: OMP_NUM_THREADS or all cores)");
+  add_device_option(app, o.device);
   app.add_option("--config", o.config, "JSON parameter file (e.g. a previous summary.json)");
   app.add_option("--downsample", o.leaf, "voxel-grid leaf in metres (default 0.25; 0 keeps every point)");
   app.add_option("--voxel-resolution", o.voxel_resolution, "VGICP and NDT voxel size in metres (default 1.0)");
@@ -91,10 +104,11 @@ OdometryParams resolve_params(const PipelineOptions& o) {
 
 std::unique_ptr<Backend> make_backend(const PipelineOptions& o) {
   BackendKind kind = parse_backend_kind(o.backend);
+  check_device(kind, o.device);
   // auto means the fastest backend that runs the method: a method the CUDA backend lacks takes the CPU.
   const std::string method = resolve_params(o).method;
   if (kind == BackendKind::kAuto && !runs_on(find_method(method), "cuda")) kind = BackendKind::kCpu;
-  return canyon::make_backend(kind, o.threads);
+  return canyon::make_backend(kind, o.threads, o.device);
 }
 
 }  // namespace canyon::cli
