@@ -1,5 +1,6 @@
 // Failures on the GPU are errors, not crashes: a capped memory pool runs out with a BackendError and the
 // backend stays usable; bad inputs are refused like the CPU backend refuses them.
+#include <cuda_runtime.h>
 #include <gtest/gtest.h>
 
 #include "core/math/se3.hpp"
@@ -82,6 +83,26 @@ TEST(CudaMemory, TheFactorySelectsTheGpu) {
   EXPECT_EQ(make_backend(BackendKind::kCuda)->name(), "cuda");
   EXPECT_EQ(make_backend(BackendKind::kAuto)->name(), "cuda");
   EXPECT_THROW(cuda::make_cuda_backend(1 << 20), BackendError);
+}
+
+// --device N: one backend per GPU; an index past the host's last GPU is an error that says how many it has.
+TEST(CudaMemory, TheFactoryTakesTheDeviceIndex) {
+  CANYON_REQUIRE_GPU();
+  int count = 0;
+  ASSERT_EQ(cudaGetDeviceCount(&count), cudaSuccess);
+  for (int d = 0; d < count; ++d) {
+    auto backend = make_backend(BackendKind::kCuda, 2, d);
+    run_pipeline(*backend, small_cloud());
+  }
+  try {
+    make_backend(BackendKind::kCuda, 2, count);
+    ADD_FAILURE() << "device " << count << " of " << count << " was accepted";
+  } catch (const BackendError& e) {
+    EXPECT_NE(std::string(e.what()).find("there is no GPU " + std::to_string(count) + " (" + std::to_string(count) +
+                                         " found)"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 }  // namespace
