@@ -71,15 +71,19 @@ std::unique_ptr<BackendCloud> CpuBackend::upload_sweep(const PointCloud& sweep) 
 std::unique_ptr<BackendCloud> CpuBackend::deskew(const BackendCloud& sweep, const DeskewTable& table) {
   const PointCloud& in = *as_cpu(sweep).cloud;
   PointCloud out;
-  out.points = in.points;
   out.time = in.time;
-  out.covariances = in.covariances;
-  if (table.poses.empty() || !in.has_time()) return std::make_unique<CpuCloud>(std::move(out));
+  if (table.poses.empty() || !in.has_time()) {
+    out.points = in.points;
+    out.covariances = in.covariances;
+    return std::make_unique<CpuCloud>(std::move(out));
+  }
   if (table.poses.size() != std::size_t(kDeskewSteps + 1)) {
     throw BackendError("cpu backend: a deskew table of " + std::to_string(table.poses.size()) + " poses");
   }
   const Rigidf* poses = table.poses.data();
   const bool covariances = in.has_covariances();
+  out.points.resize(in.size());
+  if (covariances) out.covariances.resize(in.size());
   const std::ptrdiff_t n = std::ptrdiff_t(in.size());
 #pragma omp parallel for num_threads(threads_) schedule(static)
   for (std::ptrdiff_t i = 0; i < n; ++i) {

@@ -17,7 +17,8 @@ constexpr int kDeskewSteps = 1024;
 // The instants the table spans and the times a point may have to be moved.
 struct DeskewWindow {
   double tmin = 0.0;   // the table's first instant, seconds after the stamp
-  double span = 1.0;   // from its first to its last instant (> 0)
+  double tmax = 1.0;   // the latest usable time
+  double span = 1.0;   // from its first to its last instant: tmax - tmin, at least 1 ns
   double limit = 0.0;  // a time is usable when |t| <= limit (finite): a few sweeps around the stamp
 };
 

@@ -47,11 +47,11 @@ void time_span(const PointCloud& cloud, double frame_period, int threads, double
 
 }  // namespace
 
+double sweep_middle(const DeskewWindow& window) { return 0.5 * (window.tmin + window.tmax); }
+
 double sweep_middle(const PointCloud& cloud, double frame_period, int threads) {
-  if (!cloud.has_time() || !(frame_period > 0.0)) return 0.0;
-  double tmin, tmax;
-  time_span(cloud, frame_period, threads, tmin, tmax);
-  return tmin <= tmax ? 0.5 * (tmin + tmax) : 0.0;
+  const std::optional<DeskewWindow> window = deskew_window(cloud, frame_period, threads);
+  return window ? sweep_middle(*window) : 0.0;
 }
 
 Eigen::Isometry3d motion_over(const Eigen::Isometry3d& motion, double seconds, double frame_period) {
@@ -64,7 +64,7 @@ std::optional<DeskewWindow> deskew_window(const PointCloud& cloud, double frame_
   double tmin, tmax;
   time_span(cloud, frame_period, threads, tmin, tmax);
   if (!(tmin <= tmax)) return std::nullopt;  // no usable time at all
-  return DeskewWindow{tmin, std::max(tmax - tmin, 1e-9), usable_limit(frame_period)};
+  return DeskewWindow{tmin, tmax, std::max(tmax - tmin, 1e-9), usable_limit(frame_period)};
 }
 
 DeskewTable redeskew_table(const DeskewWindow& window, const Eigen::Isometry3d& from, double from_period,

@@ -40,6 +40,8 @@ PointCloud deskew(const PointCloud& cloud, const Eigen::Isometry3d& motion, doub
 // sensor was mid-sweep, since the error's mean over the sweep vanishes there, while at the stamp the pose is
 // off by half of it, and on a map of keyframes that error feeds the next frame's motion and grows.
 double sweep_middle(const PointCloud& cloud, double frame_period, int threads = 1);
+// The same from the cloud's deskew window (halfway from its first to its last usable time).
+double sweep_middle(const DeskewWindow& window);
 
 // The part of `motion` (over frame_period seconds, as above) covered in `seconds`: exp(log(motion) s / period).
 Eigen::Isometry3d motion_over(const Eigen::Isometry3d& motion, double seconds, double frame_period);

@@ -131,13 +131,12 @@ FrameResult PointOdometry::add_frame(const PointCloud& scan, double stamp) {
   r.stamp = stamp;
   const bool first = trajectory_.empty();
   const double period = first ? last_period_ : stamp - trajectory_.stamps.back();
-  const bool deskewing_wanted = params_.deskew && scan.has_time();
-  // The instants the deskew tables span: none when no point time is usable.
+  // The instants the deskew tables span: none without deskew or when no point time is usable.
   const std::optional<DeskewWindow> window =
-      deskewing_wanted ? deskew_window(scan, last_period_, host_threads_) : std::nullopt;
+      params_.deskew ? deskew_window(scan, last_period_, host_threads_) : std::nullopt;
   const bool deskewing = window && !first;
   // The tracked instant.
-  const double middle = deskewing_wanted ? sweep_middle(scan, last_period_, host_threads_) : 0.0;
+  const double middle = window ? sweep_middle(*window) : 0.0;
 
   // preprocess, features, optimize: the frame step, against the previous frame or the local map.
   const int steps = first ? 1 : periods_since_last_frame(period, last_period_);
