@@ -14,18 +14,19 @@ enum class CovarianceRegularization : int {
 // Rebuild S with new eigenvalues according to the regularisation mode.
 CANYON_HD Sym3f regularize_covariance(const Sym3d& S, CovarianceRegularization mode) {
   if (mode == CovarianceRegularization::kNone) return cast_sym<float>(S);
+  if (mode == CovarianceRegularization::kPlane) {
+    // n n^T 1e-3 + (I - n n^T): only the normal n is needed.
+    const Vec3d n = smallest_eigenvector(S);
+    const double k = 1.0 - 1e-3;
+    return cast_sym<float>(Sym3d{1.0 - k * n.x * n.x, -k * n.x * n.y, -k * n.x * n.z, 1.0 - k * n.y * n.y,
+                                 -k * n.y * n.z, 1.0 - k * n.z * n.z});
+  }
   double w[3];
   Mat3<double> V;
   eigen_sym3(S, w, V);
+  const double floor_value = fmax(w[2], 1e-12) * 1e-3;
   double e[3];
-  if (mode == CovarianceRegularization::kPlane) {
-    e[0] = 1e-3;
-    e[1] = 1.0;
-    e[2] = 1.0;
-  } else {
-    const double floor_value = fmax(w[2], 1e-12) * 1e-3;
-    for (int j = 0; j < 3; ++j) e[j] = fmax(w[j], floor_value);
-  }
+  for (int j = 0; j < 3; ++j) e[j] = fmax(w[j], floor_value);
   return cast_sym<float>(from_eigen(V, e));
 }
 
