@@ -81,8 +81,9 @@ CANYON_HD Sym3d from_eigen(const Mat3<double>& V, const double e[3]) {
 // smallest root the polynomial is convex and decreasing, so the iterates climb to it monotonically, in 2-4 steps
 // for a surface patch. The vector is then the largest cross product of two rows of S - x I. Where the smallest
 // eigenvalue is double (a line of points) any vector of its plane is an answer: one at right angles to the
-// largest row. A zero or isotropic S gives (1, 0, 0), as eigen_sym3 does.
+// largest row. A zero S gives (1, 0, 0), as eigen_sym3 does, and a non-finite one a non-finite vector.
 CANYON_HD Vec3d smallest_eigenvector(const Sym3d& S) {
+  if (!isfinite(S.xx + S.xy + S.xz + S.yy + S.yz + S.zz)) return {NAN, NAN, NAN};
   const double scale = fmax(fmax(fmax(fabs(S.xx), fabs(S.yy)), fmax(fabs(S.zz), fabs(S.xy))), fmax(fabs(S.xz), fabs(S.yz)));
   if (scale == 0.0) return {1, 0, 0};
   // Entries of at most 1 in magnitude, so the products below neither overflow nor underflow.
