@@ -41,19 +41,17 @@ PointCloud downsample(const PointCloud& cloud, const DownsampleParams& params, i
     const float r2 = squared_norm(p);
     keys[i] = (r2 > min_sq && r2 <= max_sq) ? voxel_key(p, inv) : kInvalidVoxelKey;
   }
-  group_by_voxel(s);
+  group_by_voxel(s, threads);
   // Sums in point order, whatever the thread count.
   sums.assign(g.keys.size(), Vec3d{0, 0, 0});
   counts.assign(g.keys.size(), 0);
   std::vector<double>& time_sums = s.time_sums;
   time_sums.assign(times ? g.keys.size() : 0, 0.0);
-  for (int64_t i = 0; i < n; ++i) {
-    const uint32_t v = g.voxel_of[i];
-    if (v == kNoVoxel) continue;
+  accumulate_by_voxel(g, threads, [&](int64_t i, uint32_t v) {
     sums[v] = sums[v] + cast_v3<double>(cloud.points[i]);
     if (times) time_sums[v] += double(cloud.time[i]);
     ++counts[v];
-  }
+  });
   out.points.resize(g.keys.size());
   for (std::size_t v = 0; v < g.keys.size(); ++v) out.points[v] = cast_v3<float>((1.0 / counts[v]) * sums[v]);
   if (times) {

@@ -3,6 +3,11 @@
 // each point, the rank of its voxel. A hash pass over the points and a sort of the (far fewer) voxels is
 // several times cheaper than sorting the points themselves.
 //
+// With several threads the keys are cut into ranges at quantiles of a sample, one range a thread: each
+// hashes and sorts its own voxels, and the ranges' voxels follow one another in key order. The grouping is
+// the same for any thread count, and so are sums made by accumulate_by_voxel, which adds each voxel's points
+// in point order as a single pass would.
+//
 // Its buffers (VoxelScratch) stay with the calling thread from call to call, so grouping a frame's scan asks
 // the heap for nothing once scans stop growing. Downsampling and voxel maps keep one each: their point counts
 // differ tenfold, and a hash table sized for the larger would slow the smaller. Each hands its parallel loops a
@@ -11,6 +16,7 @@
 #include <utility>
 #include <vector>
 
+#include <omp.h>
 #include <tsl/robin_map.h>
 
 #include "core/math/vec.hpp"
@@ -25,6 +31,14 @@ struct VoxelGrouping {
   std::vector<uint32_t> voxel_of;  // per point: index into keys, or kNoVoxel for kInvalidVoxelKey
 };
 
+// One key range's hash table and voxels.
+struct VoxelRange {
+  uint64_t first = 0, last = 0;  // keys in [first, last)
+  tsl::robin_map<uint64_t, uint32_t, VoxelKeyHash> slot_of;
+  std::vector<std::pair<uint64_t, uint32_t>> slots;  // (key, slot) in order of first appearance
+  std::vector<uint32_t> rank;                        // per slot: the voxel's index in the grouping
+};
+
 // What downsampling and voxel maps compute per point and per voxel on their way to the result.
 struct VoxelScratch {
   std::vector<uint64_t> keys;  // per point
@@ -34,12 +48,30 @@ struct VoxelScratch {
   std::vector<uint32_t> counts;
   std::vector<double> time_sums;  // per voxel, downsampling a sweep with point times
   // group_by_voxel's own
-  tsl::robin_map<uint64_t, uint32_t, VoxelKeyHash> slot_of;
-  std::vector<std::pair<uint64_t, uint32_t>> slots;  // (key, slot) in order of first appearance
-  std::vector<uint32_t> rank;
+  std::vector<uint64_t> sample;
+  std::vector<VoxelRange> ranges;
+  std::vector<uint32_t> offsets;
 };
 
-// Groups s.keys into s.grouping.
-void group_by_voxel(VoxelScratch& s);
+// Groups s.keys into s.grouping on up to `threads` threads.
+void group_by_voxel(VoxelScratch& s, int threads);
+
+// Calls add(point, voxel) for every grouped point, each voxel's points in point order, voxels split among the
+// threads in contiguous blocks: per-voxel sums come out bit for bit as a serial pass makes them.
+template <typename Add>
+void accumulate_by_voxel(const VoxelGrouping& g, int threads, Add add) {
+  const int64_t n = int64_t(g.voxel_of.size());
+  const uint64_t voxels = g.keys.size();
+  const int parts = threads > 1 && n >= 16384 ? threads : 1;
+#pragma omp parallel num_threads(parts)
+  {
+    const uint64_t t = uint64_t(omp_get_thread_num()), teams = uint64_t(omp_get_num_threads());
+    const uint32_t lo = uint32_t(voxels * t / teams), hi = uint32_t(voxels * (t + 1) / teams);
+    for (int64_t i = 0; i < n; ++i) {
+      const uint32_t v = g.voxel_of[i];
+      if (v >= lo && v < hi) add(i, v);
+    }
+  }
+}
 
 }  // namespace canyon::cpu

@@ -11,9 +11,9 @@ VoxelScratch& voxel_map_scratch() {
   return scratch;
 }
 
-// Groups the points by voxel: fills the map's keys and counts and sizes its means and covariances. Callers
-// then sum each voxel's points in point order, the order the CUDA backend's sorted runs sum them in, into
-// s.sums and s.moments (zeroed here).
+// Groups the points by voxel: fills the map's keys, zeroes its counts and sizes its means and covariances.
+// Callers then count and sum each voxel's points in point order, the order the CUDA backend's sorted runs sum
+// them in, into map.counts, s.sums and s.moments (zeroed here).
 const VoxelGrouping& group_points(const PointCloud& cloud, float resolution, int threads, GaussianVoxelMap& map,
                                   VoxelScratch& s) {
   const float inv = 1.0f / resolution;
@@ -22,13 +22,10 @@ const VoxelGrouping& group_points(const PointCloud& cloud, float resolution, int
   keys.resize(cloud.size());
 #pragma omp parallel for num_threads(threads) schedule(static)
   for (int64_t i = 0; i < int64_t(cloud.size()); ++i) keys[i] = voxel_key(cloud.points[i], inv);
-  group_by_voxel(s);
+  group_by_voxel(s, threads);
   map.resolution = resolution;
   map.keys = g.keys;
   map.counts.assign(g.keys.size(), 0);
-  for (const uint32_t v : g.voxel_of) {
-    if (v != kNoVoxel) ++map.counts[v];
-  }
   map.means.resize(g.keys.size());
   map.covariances.resize(g.keys.size());
   s.sums.assign(g.keys.size(), Vec3d{0, 0, 0});
@@ -44,19 +41,21 @@ GaussianVoxelMap build_voxel_map(const PointCloud& cloud, float resolution, int 
   const VoxelGrouping& g = group_points(cloud, resolution, threads, map, s);
   std::vector<Vec3d>& sums = s.sums;
   std::vector<Sym3d>& cov_sums = s.moments;
-  for (std::size_t i = 0; i < cloud.size(); ++i) {
-    const uint32_t v = g.voxel_of[i];
-    if (v == kNoVoxel) continue;
+  std::vector<uint32_t>& counts = map.counts;
+  accumulate_by_voxel(g, threads, [&](int64_t i, uint32_t v) {
     sums[v] = sums[v] + cast_v3<double>(cloud.points[i]);
     cov_sums[v] = cov_sums[v] + cast_sym<double>(cloud.covariances[i]);
-  }
-  map.index.reserve(map.size());
-  for (std::size_t v = 0; v < map.size(); ++v) {
+    ++counts[v];
+  });
+  const int64_t voxels = int64_t(map.size());
+#pragma omp parallel for num_threads(threads) schedule(static)
+  for (int64_t v = 0; v < voxels; ++v) {
     const double w = 1.0 / map.counts[v];
     map.means[v] = cast_v3<float>(w * sums[v]);
     map.covariances[v] = cast_sym<float>(scaled(cov_sums[v], w));
-    map.index.emplace(map.keys[v], uint32_t(v));
   }
+  map.index.reserve(map.size());
+  for (std::size_t v = 0; v < map.size(); ++v) map.index.emplace(map.keys[v], uint32_t(v));
   return map;
 }
 
@@ -67,12 +66,12 @@ GaussianVoxelMap build_ndt_voxel_map(const PointCloud& cloud, float resolution, 
   const VoxelGrouping& g = group_points(cloud, resolution, threads, map, s);
   std::vector<Vec3d>& sums = s.sums;
   std::vector<Sym3d>& scatters = s.moments;
-  for (std::size_t i = 0; i < cloud.size(); ++i) {
-    const uint32_t v = g.voxel_of[i];
-    if (v == kNoVoxel) continue;
+  std::vector<uint32_t>& counts = map.counts;
+  accumulate_by_voxel(g, threads, [&](int64_t i, uint32_t v) {
     sums[v] = sums[v] + cast_v3<double>(cloud.points[i]);
     add_outer_product(scatters[v], cloud.points[i]);
-  }
+    ++counts[v];
+  });
   map.index.reserve(map.size());
   for (std::size_t v = 0; v < map.size(); ++v) {
     if (ndt_voxel_distribution(sums[v], scatters[v], map.counts[v], params, map.means[v], map.covariances[v])) {

@@ -1,0 +1,1 @@
+canyon_test(test_voxel_grouping test_voxel_grouping.cpp)
