@@ -42,6 +42,13 @@ PointCloud merge_parts(const std::vector<TargetPart>& parts, bool with_covarianc
   return merged;
 }
 
+// The parts as a voxel map reads them, in place.
+std::vector<PlacedCloud> placed(const std::vector<TargetPart>& parts) {
+  std::vector<PlacedCloud> out;
+  for (const auto& part : parts) out.push_back({as_cpu(*part.cloud).cloud.get(), part.T_target_part});
+  return out;
+}
+
 bool is_identity(const Rigidf& T) {
   const float I[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
   for (int i = 0; i < 9; ++i) {
@@ -112,12 +119,12 @@ std::unique_ptr<BackendTarget> CpuBackend::build_target(const std::vector<Target
   for (const auto& part : parts) covariances = covariances && part.cloud->has_covariances();
   if (params.kind == TargetKind::kVoxelMap) {
     if (!covariances) throw BackendError("cpu backend: a voxel map needs clouds with covariances");
-    return std::make_unique<CpuVoxelMapTarget>(
-        build_voxel_map(merge_parts(parts, true, threads_), params.voxel_resolution, threads_), false);
+    return std::make_unique<CpuVoxelMapTarget>(build_voxel_map(placed(parts), params.voxel_resolution, threads_),
+                                               false);
   }
   if (params.kind == TargetKind::kNdtVoxelMap) {
     return std::make_unique<CpuVoxelMapTarget>(
-        build_ndt_voxel_map(merge_parts(parts, false, threads_), params.voxel_resolution, params.ndt, threads_), true);
+        build_ndt_voxel_map(placed(parts), params.voxel_resolution, params.ndt, threads_), true);
   }
   // One cloud taken as it is (scan-to-scan odometry): share its points and the k-d tree of its covariances.
   if (parts.size() == 1 && is_identity(parts[0].T_target_part)) {

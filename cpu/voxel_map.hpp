@@ -11,6 +11,7 @@
 #include "core/math/voxel_key.hpp"
 
 #include "core/math/ndt_voxel.hpp"
+#include "core/math/rigid.hpp"
 #include "core/types/point_cloud.hpp"
 
 namespace canyon::cpu {
@@ -31,9 +32,16 @@ struct GaussianVoxelMap {
   }
 };
 
-// `cloud` must carry covariances.
-GaussianVoxelMap build_voxel_map(const PointCloud& cloud, float resolution, int threads);
-GaussianVoxelMap build_ndt_voxel_map(const PointCloud& cloud, float resolution, const NdtVoxelParams& params,
-                                     int threads);
+// Clouds moved into the map's frame: read in place, point by point, rather than copied into one cloud first.
+struct PlacedCloud {
+  const PointCloud* cloud;
+  Rigidf T_map_cloud;
+};
+
+// The clouds must carry covariances.
+GaussianVoxelMap build_voxel_map(const std::vector<PlacedCloud>& clouds, float resolution, int threads);
+GaussianVoxelMap build_ndt_voxel_map(const std::vector<PlacedCloud>& clouds, float resolution,
+                                     const NdtVoxelParams& params, int threads);
+
 
 }  // namespace canyon::cpu

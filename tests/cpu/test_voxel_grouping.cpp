@@ -74,17 +74,20 @@ TEST(VoxelGrouping, DownsamplingMatchesASerialPassInPointOrderOnAnyThreadCount) 
 
 TEST(VoxelGrouping, VoxelMapsAreTheSameBitsOnAnyThreadCount) {
   const PointCloud cloud = mixed_cloud();
-  const cpu::GaussianVoxelMap one = cpu::build_voxel_map(cloud, 1.0f, 1);
-  const cpu::GaussianVoxelMap ndt_one = cpu::build_ndt_voxel_map(cloud, 1.0f, NdtVoxelParams{}, 1);
+  // Two copies, the second turned and moved.
+  const Rigidf moved{{0.8f, -0.6f, 0.0f, 0.6f, 0.8f, 0.0f, 0.0f, 0.0f, 1.0f}, {3.0f, -1.0f, 0.5f}};
+  const std::vector<cpu::PlacedCloud> clouds{{&cloud, {{1, 0, 0, 0, 1, 0, 0, 0, 1}, {0, 0, 0}}}, {&cloud, moved}};
+  const cpu::GaussianVoxelMap one = cpu::build_voxel_map(clouds, 1.0f, 1);
+  const cpu::GaussianVoxelMap ndt_one = cpu::build_ndt_voxel_map(clouds, 1.0f, NdtVoxelParams{}, 1);
   ASSERT_GT(one.size(), 1000u);
   for (int threads : {2, 3, 4, 7}) {
-    const cpu::GaussianVoxelMap many = cpu::build_voxel_map(cloud, 1.0f, threads);
+    const cpu::GaussianVoxelMap many = cpu::build_voxel_map(clouds, 1.0f, threads);
     EXPECT_TRUE(same_bits(one.keys, many.keys)) << threads << " threads";
     EXPECT_TRUE(same_bits(one.counts, many.counts)) << threads << " threads";
     EXPECT_TRUE(same_bits(one.means, many.means)) << threads << " threads";
     EXPECT_TRUE(same_bits(one.covariances, many.covariances)) << threads << " threads";
     for (std::size_t v = 0; v < one.size(); v += 97) EXPECT_EQ(many.find(one.keys[v]), int64_t(v));
-    const cpu::GaussianVoxelMap ndt = cpu::build_ndt_voxel_map(cloud, 1.0f, NdtVoxelParams{}, threads);
+    const cpu::GaussianVoxelMap ndt = cpu::build_ndt_voxel_map(clouds, 1.0f, NdtVoxelParams{}, threads);
     EXPECT_TRUE(same_bits(ndt_one.keys, ndt.keys)) << threads << " threads";
     EXPECT_TRUE(same_bits(ndt_one.means, ndt.means)) << threads << " threads";
     EXPECT_TRUE(same_bits(ndt_one.covariances, ndt.covariances)) << threads << " threads";
