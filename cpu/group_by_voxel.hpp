@@ -56,11 +56,12 @@ struct VoxelScratch {
 // Groups s.keys into s.grouping on up to `threads` threads.
 void group_by_voxel(VoxelScratch& s, int threads);
 
-// Calls add(segment, point, voxel) for every grouped point, the points numbered across consecutive segments
-// (segment_ends: where each ends), each voxel's points in point order, voxels split among the threads in
-// contiguous blocks: per-voxel sums come out bit for bit as a serial pass makes them.
+// Calls add(segment, point, voxel) for every grouped point, the points numbered across `segments` consecutive
+// segments (segment_ends[s]: where segment s ends), each voxel's points in point order, voxels split among the
+// threads in contiguous blocks: per-voxel sums come out bit for bit as a serial pass makes them.
 template <typename Add>
-void accumulate_by_voxel(const VoxelGrouping& g, const std::vector<std::size_t>& segment_ends, int threads, Add add) {
+void accumulate_by_voxel(const VoxelGrouping& g, const std::size_t* segment_ends, std::size_t segments, int threads,
+                         Add add) {
   const uint64_t voxels = g.keys.size();
   const int parts = threads > 1 && g.voxel_of.size() >= 16384 ? threads : 1;
 #pragma omp parallel num_threads(parts)
@@ -68,7 +69,7 @@ void accumulate_by_voxel(const VoxelGrouping& g, const std::vector<std::size_t>&
     const uint64_t t = uint64_t(omp_get_thread_num()), teams = uint64_t(omp_get_num_threads());
     const uint32_t lo = uint32_t(voxels * t / teams), hi = uint32_t(voxels * (t + 1) / teams);
     std::size_t first = 0;
-    for (std::size_t segment = 0; segment < segment_ends.size(); ++segment) {
+    for (std::size_t segment = 0; segment < segments; ++segment) {
       const std::size_t end = segment_ends[segment];
       for (std::size_t i = first; i < end; ++i) {
         const uint32_t v = g.voxel_of[i];
@@ -82,9 +83,8 @@ void accumulate_by_voxel(const VoxelGrouping& g, const std::vector<std::size_t>&
 // One cloud, one segment: add(point, voxel).
 template <typename Add>
 void accumulate_by_voxel(const VoxelGrouping& g, int threads, Add add) {
-  thread_local std::vector<std::size_t> one;
-  one.assign(1, g.voxel_of.size());
-  accumulate_by_voxel(g, one, threads, [&](std::size_t, std::size_t i, uint32_t v) { add(int64_t(i), v); });
+  const std::size_t end = g.voxel_of.size();
+  accumulate_by_voxel(g, &end, 1, threads, [&](std::size_t, std::size_t i, uint32_t v) { add(int64_t(i), v); });
 }
 
 }  // namespace canyon::cpu

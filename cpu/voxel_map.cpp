@@ -56,7 +56,7 @@ GaussianVoxelMap build_voxel_map(const std::vector<PlacedCloud>& clouds, float r
   std::vector<Vec3d>& sums = s.sums;
   std::vector<Sym3d>& cov_sums = s.moments;
   std::vector<uint32_t>& counts = map.counts;
-  accumulate_by_voxel(g, ends, threads, [&](std::size_t c, std::size_t i, uint32_t v) {
+  accumulate_by_voxel(g, ends.data(), ends.size(), threads, [&](std::size_t c, std::size_t i, uint32_t v) {
     const PointCloud& cloud = *clouds[c].cloud;
     const Rigidf& T = clouds[c].T_map_cloud;
     sums[v] = sums[v] + cast_v3<double>(apply(T, cloud.points[i]));
@@ -84,7 +84,7 @@ GaussianVoxelMap build_ndt_voxel_map(const std::vector<PlacedCloud>& clouds, flo
   std::vector<Vec3d>& sums = s.sums;
   std::vector<Sym3d>& scatters = s.moments;
   std::vector<uint32_t>& counts = map.counts;
-  accumulate_by_voxel(g, ends, threads, [&](std::size_t c, std::size_t i, uint32_t v) {
+  accumulate_by_voxel(g, ends.data(), ends.size(), threads, [&](std::size_t c, std::size_t i, uint32_t v) {
     const Vec3f p = apply(clouds[c].T_map_cloud, clouds[c].cloud->points[i]);
     sums[v] = sums[v] + cast_v3<double>(p);
     add_outer_product(scatters[v], p);

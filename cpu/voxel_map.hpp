@@ -43,5 +43,4 @@ GaussianVoxelMap build_voxel_map(const std::vector<PlacedCloud>& clouds, float r
 GaussianVoxelMap build_ndt_voxel_map(const std::vector<PlacedCloud>& clouds, float resolution,
                                      const NdtVoxelParams& params, int threads);
 
-
 }  // namespace canyon::cpu

@@ -272,9 +272,8 @@ int MapMatcher::neighbors(std::size_t i, Vec3f q, Vec3f* points, float* squared_
     // Gathered where the calling thread keeps its buffer, then copied: a ball's vector is sized once rather
     // than grown point by point (3 % of loam's frame went to malloc and free).
     thread_local std::vector<Vec3f> gathered;
-    std::vector<Vec3f>& near_q = gathered;
-    map_.within(q, r * r, near_q);
-    ball.points.assign(near_q.begin(), near_q.end());
+    map_.within(q, r * r, gathered);
+    ball.points.assign(gathered.begin(), gathered.end());
     ball.centre = q;
     ball.filled = true;
   }
