@@ -177,16 +177,18 @@ class Extractor {
       }
       if (ep1 <= sp) continue;
 
-      // Edges from the largest curvature down: the candidates above the threshold, sorted. Flats from the
-      // smallest up: a min-heap of those below, popped until the quota is met. Keys are unique, so both visit
-      // the points in the order of a full sort of the region. A point blocked when a list is built stays
-      // blocked, so it can be left out.
+      // Edges from the largest curvature down: a max-heap of the candidates above the threshold. Flats from
+      // the smallest up: a min-heap of those below. Each is popped until its quota is met; keys are unique, so
+      // both visit the points in the order of a full sort of the region at the cost of the few points taken.
+      // A point blocked when a heap is built stays blocked, so it can be left out.
       cand_.clear();
       for (std::size_t i = sp; i < ep1; ++i)
         if (!blocked(i) && curv_[i] > p_.threshold) cand_.push_back(curvature_key(curv_[i], uint32_t(i)));
-      std::sort(cand_.begin(), cand_.end(), std::greater<>());
-      for (std::size_t k = 0, edges = 0; edges < std::size_t(p_.less_sharp) && k < cand_.size(); ++k) {
-        const uint32_t i = key_index(cand_[k]);
+      std::make_heap(cand_.begin(), cand_.end());
+      for (std::size_t edges = 0; edges < std::size_t(p_.less_sharp) && !cand_.empty();) {
+        std::pop_heap(cand_.begin(), cand_.end());
+        const uint32_t i = key_index(cand_.back());
+        cand_.pop_back();
         if (blocked(i)) continue;
         ++edges;
         label_[i] = kEdge;
