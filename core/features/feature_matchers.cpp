@@ -24,81 +24,158 @@ std::size_t forward_bound(const ScanMatchParams& p, std::size_t queries, std::si
   return p.fixed_forward_bound ? reference : std::min(queries, reference);
 }
 
-// A lower bound of the float squared distance from q to any point in the block: the box's distance, less a
-// margin wider than the rounding of either computation.
-float lower_bound(const RingBlock& b, Vec3f q) {
-  const float v[3] = {q.x, q.y, q.z};
-  float d = 0.0f;
-  for (int a = 0; a < 3; ++a) {
-    const float gap = std::max({0.0f, b.lo[a] - v[a], v[a] - b.hi[a]});
-    d += gap * gap;
+// C.1's walks from the nearest point j: forward over (j, forward_end), backward over [backward_begin, j), each
+// ending at the first point beyond the ring window (the forward one at the bound at the latest).
+struct Walks {
+  std::size_t j, forward_end, backward_begin;
+  bool forward(std::size_t k) const { return k > j && k < forward_end; }
+  bool backward(std::size_t k) const { return k >= backward_begin && k < j; }
+  // A point's place in the walks' order: forward from j + 1 up, then backward from j - 1 down.
+  std::size_t rank(std::size_t k) const { return k > j ? k - j : (forward_end - j) + (j - k); }
+};
+
+Walks walks_from(const ScanReference& ref, std::size_t j, std::size_t bound, int scan, float window) {
+  const std::vector<ScanReference::Run>& runs = ref.runs();
+  const std::size_t r = ref.run_of(j);
+  Walks w{j, std::max(bound, j + 1), 0};
+  for (std::size_t i = r + 1; i < runs.size() && runs[i].begin < w.forward_end; ++i) {
+    if (runs[i].ring > scan + window) {
+      w.forward_end = runs[i].begin;
+      break;
+    }
   }
-  return d * (1.0f - 1e-5f);
+  for (std::size_t i = r; i-- > 0;) {
+    if (runs[i].ring < scan - window) {
+      w.backward_begin = runs[i].end;
+      break;
+    }
+  }
+  return w;
 }
 
-// C.1's walks along the ring-ordered reference from the nearest point j: forward over k = j+1 .. bound-1 and
-// backward over k = j-1 .. 0, each ending at the first point beyond the ring window. visit(k, ring, d) sees
-// the points in the originals' order, but for whole blocks inside the window that limit(min_ring, max_ring)
-// shows useless: no point of theirs can come strictly closer than the bests its rings compete for, so the
-// same partners are found.
-template <typename Limit, typename Visit>
-void walk_forward(const ScanReference& ref, Vec3f q, std::size_t j, std::size_t bound, int scan, float window,
-                  const Limit& limit, const Visit& visit) {
-  constexpr std::size_t B = RingBlock::kPoints;
-  for (std::size_t k = j + 1; k < bound;) {
-    if (k % B == 0 && k / B < ref.blocks().size() && k + B <= bound) {
-      const RingBlock& b = ref.blocks()[k / B];
-      if (!(b.max_ring > scan + window) && lower_bound(b, q) >= limit(b.min_ring, b.max_ring)) {
-        k += B;
-        continue;
-      }
-    }
-    const int ring = ring_of(ref.cloud(), k);
-    if (ring > scan + window) break;
-    visit(k, ring, squared_distance(ref.cloud().points[k], q));
-    ++k;
-  }
+// What a walk's point on `ring` competes for (-1: nothing): a line's partner lies on another ring (above j's
+// forward, below it backward); a plane's l on j's side of it (0) and m beyond (1).
+int competition(FeatureFactorKind kind, bool forward, int ring, int scan) {
+  if (kind == FeatureFactorKind::kLine) return (forward ? ring > scan : ring < scan) ? 0 : -1;
+  return (forward ? ring <= scan : ring >= scan) ? 0 : 1;
 }
 
-template <typename Limit, typename Visit>
-void walk_backward(const ScanReference& ref, Vec3f q, std::size_t j, int scan, float window, const Limit& limit,
-                   const Visit& visit) {
-  constexpr std::size_t B = RingBlock::kPoints;
-  for (std::size_t k = j; k-- > 0;) {
-    if ((k + 1) % B == 0 && k / B < ref.blocks().size()) {
-      const RingBlock& b = ref.blocks()[k / B];
-      if (!(b.min_ring < scan - window) && lower_bound(b, q) >= limit(b.min_ring, b.max_ring)) {
-        k -= B - 1;
-        continue;
-      }
-    }
-    const int ring = ring_of(ref.cloud(), k);
-    if (ring < scan - window) break;
-    visit(k, ring, squared_distance(ref.cloud().points[k], q));
+// The best of one competition: the least (squared distance, rank), none until a point comes closer than the
+// gate (rank 0 ranks before every point: a point exactly at the gate never wins, as in the originals).
+struct Best {
+  float d;
+  std::size_t rank = 0, k = 0;
+  void offer(float dk, std::size_t rk, std::size_t index) {
+    if (dk < d || (dk == d && rk < rank)) d = dk, rank = rk, k = index;
   }
+  bool found() const { return rank != 0; }
+};
+
+// The partners of the walks from j: each ring the walks cross is searched for its points near q, and an
+// offered point enters the competition it has on the walks, if they reach it.
+class Partners {
+ public:
+  Partners(FeatureFactorKind kind, const ScanReference& ref, const Walks& w, int scan, float gate)
+      : kind_(kind), ref_(ref), w_(w), scan_(scan), best_{Best{gate}, Best{gate}} {}
+
+  void find(Vec3f q) {
+    // The rings the walks cross and what their points compete for (a bit each).
+    struct Crossed {
+      int ring;
+      unsigned competitions;
+    };
+    thread_local std::vector<Crossed> crossed;
+    crossed.clear();
+    unsigned all = 0;
+    pieces([&](int ring, int c) {
+      all |= 1u << c;
+      for (Crossed& x : crossed) {
+        if (x.ring == ring) {
+          x.competitions |= 1u << c;
+          return;
+        }
+      }
+      crossed.push_back({ring, 1u << c});
+    });
+    if (all != (needed() == 2 ? 3u : 1u)) return;  // a partner has no candidate: no factor
+    for (const Crossed& x : crossed) {
+      mask_ = x.competitions;
+      ref_.index().search(x.ring, q, *this);
+    }
+  }
+  const Best& best(int c) const { return best_[c]; }
+
+  // The ring search's visitor: the bound is the largest best the searched ring's points compete for.
+  float bound() const {
+    float d = 0.0f;
+    for (int c = 0; c < 2; ++c) {
+      if (mask_ >> c & 1u) d = std::max(d, best_[c].d);
+    }
+    return d;
+  }
+  void offer(uint32_t k, float d) {
+    const bool forward = w_.forward(k);
+    if (!forward && !w_.backward(k)) return;
+    const int c = competition(kind_, forward, ring_of(ref_.cloud(), k), scan_);
+    if (c >= 0) best_[c].offer(d, w_.rank(k), k);
+  }
+
+ private:
+  int needed() const { return kind_ == FeatureFactorKind::kLine ? 1 : 2; }
+  // visit(ring, competition) for each run that the walks enter and whose points compete.
+  template <typename Visit>
+  void pieces(const Visit& visit) const {
+    const std::vector<ScanReference::Run>& runs = ref_.runs();
+    const std::size_t r = ref_.run_of(w_.j);
+    for (std::size_t i = r; i < runs.size() && runs[i].begin < w_.forward_end; ++i) {
+      const int c = competition(kind_, true, runs[i].ring, scan_);
+      if (c >= 0 && std::max(runs[i].begin, w_.j + 1) < std::min(runs[i].end, w_.forward_end)) visit(runs[i].ring, c);
+    }
+    for (std::size_t i = r + 1; i-- > 0 && runs[i].end > w_.backward_begin;) {
+      const int c = competition(kind_, false, runs[i].ring, scan_);
+      if (c >= 0 && std::max(runs[i].begin, w_.backward_begin) < std::min(runs[i].end, w_.j)) visit(runs[i].ring, c);
+    }
+  }
+
+  FeatureFactorKind kind_;
+  const ScanReference& ref_;
+  const Walks& w_;
+  int scan_;
+  Best best_[2];
+  unsigned mask_ = 0;
+};
+
+// The line (j, l).
+FeatureFactor line_factor(FeatureFactor f, const FeatureCloud& ref, uint32_t j, const Best& l) {
+  if (!l.found()) return f;
+  f.kind = FeatureFactorKind::kLine;
+  f.a = ref.points[j];
+  f.b = ref.points[l.k];
+  return f;
+}
+
+// The plane through j, l and m, as n.x + d = 0.
+FeatureFactor plane_factor(FeatureFactor f, const FeatureCloud& ref, uint32_t j, const Best& l, const Best& m) {
+  if (!l.found() || !m.found()) return f;
+  const Vec3f a = ref.points[j];
+  Vec3f n = cross(ref.points[l.k] - a, ref.points[m.k] - a);
+  const float len = std::sqrt(squared_norm(n));
+  if (!(len > 0.0f)) return f;
+  n = (1.0f / len) * n;
+  f.kind = FeatureFactorKind::kPlane;
+  f.a = n;
+  f.b = Vec3f{-dot(n, a), 0, 0};
+  return f;
 }
 
 }  // namespace
 
 ScanReference::ScanReference(FeatureCloud cloud, int threads)
-    : cloud_(std::make_unique<FeatureCloud>(std::move(cloud))),
-      tree_(cloud_->empty() ? nullptr : std::make_unique<KdTree>(cloud_->points, threads)) {
-  const FeatureCloud& c = *cloud_;
-  blocks_.resize(c.size() / RingBlock::kPoints);
-  for (std::size_t b = 0; b < blocks_.size(); ++b) {
-    RingBlock& box = blocks_[b];
-    const std::size_t first = b * RingBlock::kPoints;
-    const Vec3f& p0 = c.points[first];
-    box = {{p0.x, p0.y, p0.z}, {p0.x, p0.y, p0.z}, ring_of(c, first), ring_of(c, first)};
-    for (std::size_t k = first + 1; k < first + RingBlock::kPoints; ++k) {
-      const float v[3] = {c.points[k].x, c.points[k].y, c.points[k].z};
-      for (int a = 0; a < 3; ++a) {
-        box.lo[a] = std::min(box.lo[a], v[a]);
-        box.hi[a] = std::max(box.hi[a], v[a]);
-      }
-      box.min_ring = std::min(box.min_ring, ring_of(c, k));
-      box.max_ring = std::max(box.max_ring, ring_of(c, k));
-    }
+    : cloud_(std::move(cloud)), index_(cloud_, threads), run_of_(cloud_.size()) {
+  for (std::size_t k = 0; k < cloud_.size(); ++k) {
+    if (runs_.empty() || ring_of(cloud_, k) != runs_.back().ring) runs_.push_back(Run{k, k, ring_of(cloud_, k)});
+    runs_.back().end = k + 1;
+    run_of_[k] = uint32_t(runs_.size() - 1);
   }
 }
 
@@ -109,81 +186,19 @@ ScanMatcher::ScanMatcher(FeatureFactorKind kind, const FeatureCloud& queries, co
 FeatureFactor ScanMatcher::match(std::size_t i, const SweepPose& pose) const {
   FeatureFactor f = no_factor(queries_, i);
   if (reference_.size() == 0) return f;
-  // TransformToStart, then the nearest reference point j within the gate.
+  // TransformToStart, then the nearest reference point j within the gate, then its partners on the walks.
   const Vec3f q = apply(interpolate_pose(pose, f.s), f.point);
   uint32_t j;
   float dj;
-  if (!reference_.tree().nearest(q, params_.max_squared_distance, j, dj)) return f;
-  return kind_ == FeatureFactorKind::kLine ? line(f, q, j) : plane(f, q, j);
-}
-
-// The line partner l: the nearest point on another ring within the window.
-FeatureFactor ScanMatcher::line(FeatureFactor f, Vec3f q, uint32_t j) const {
+  if (!reference_.index().nearest(q, params_.max_squared_distance, j, dj)) return f;
+  const int scan = ring_of(reference_.cloud(), j);
+  const Walks w = walks_from(reference_, j, forward_bound(params_, queries_.size(), reference_.size()), scan,
+                             params_.ring_window);
+  Partners partners(kind_, reference_, w, scan, params_.max_squared_distance);
+  partners.find(q);
   const FeatureCloud& ref = reference_.cloud();
-  const int scan = ring_of(ref, j);
-  const float window = params_.ring_window;
-  float best = params_.max_squared_distance;
-  std::size_t l = ref.size();
-  constexpr float kNoCandidate = -1.0f;  // a block of no candidate is always skipped
-  walk_forward(
-      reference_, q, j, forward_bound(params_, queries_.size(), ref.size()), scan, window,
-      [&](int, int max_ring) { return max_ring > scan ? best : kNoCandidate; },
-      [&](std::size_t k, int ring, float d) {
-        if (ring > scan && d < best) best = d, l = k;
-      });
-  walk_backward(
-      reference_, q, j, scan, window, [&](int min_ring, int) { return min_ring < scan ? best : kNoCandidate; },
-      [&](std::size_t k, int ring, float d) {
-        if (ring < scan && d < best) best = d, l = k;
-      });
-  if (l == ref.size()) return f;
-  f.kind = FeatureFactorKind::kLine;
-  f.a = ref.points[j];
-  f.b = ref.points[l];
-  return f;
-}
-
-// The plane partners: l, the nearest on j's ring (forward: rings up to j's; backward: from j's), and m, the
-// nearest on another ring within the window.
-FeatureFactor ScanMatcher::plane(FeatureFactor f, Vec3f q, uint32_t j) const {
-  const FeatureCloud& ref = reference_.cloud();
-  const int scan = ring_of(ref, j);
-  const float window = params_.ring_window;
-  float best_l = params_.max_squared_distance, best_m = params_.max_squared_distance;
-  std::size_t l = ref.size(), m = ref.size();
-  // A block's points compete for l, for m or for either: one of its points can only win below the larger best.
-  const auto limit = [&](bool some_l, bool some_m) {
-    return some_l && some_m ? std::max(best_l, best_m) : some_l ? best_l : best_m;
-  };
-  walk_forward(
-      reference_, q, j, forward_bound(params_, queries_.size(), ref.size()), scan, window,
-      [&](int min_ring, int max_ring) { return limit(min_ring <= scan, max_ring > scan); },
-      [&](std::size_t k, int ring, float d) {
-        if (ring <= scan && d < best_l) {
-          best_l = d, l = k;
-        } else if (ring > scan && d < best_m) {
-          best_m = d, m = k;
-        }
-      });
-  walk_backward(
-      reference_, q, j, scan, window, [&](int min_ring, int max_ring) { return limit(max_ring >= scan, min_ring < scan); },
-      [&](std::size_t k, int ring, float d) {
-        if (ring >= scan && d < best_l) {
-          best_l = d, l = k;
-        } else if (ring < scan && d < best_m) {
-          best_m = d, m = k;
-        }
-      });
-  if (l == ref.size() || m == ref.size()) return f;
-  const Vec3f a = ref.points[j];
-  Vec3f n = cross(ref.points[l] - a, ref.points[m] - a);
-  const float len = std::sqrt(squared_norm(n));
-  if (!(len > 0.0f)) return f;
-  n = (1.0f / len) * n;
-  f.kind = FeatureFactorKind::kPlane;
-  f.a = n;
-  f.b = Vec3f{-dot(n, a), 0, 0};
-  return f;
+  return kind_ == FeatureFactorKind::kLine ? line_factor(f, ref, j, partners.best(0))
+                                           : plane_factor(f, ref, j, partners.best(0), partners.best(1));
 }
 
 bool fit_map_line(const Vec3f* points, int n, const MapMatchParams& params, Vec3f& a, Vec3f& b) {

@@ -2,9 +2,9 @@
 // The correspondence searches of the LOAM family (shared/docs/loam-family.md C.1 and C.3), one matcher
 // per (stage, feature class). Each turns one feature point into a FeatureFactor at the current pose; the
 // backend runs them over all points (Backend::match_features) and accumulates the factors.
-//   scan-to-scan (C.1): the last frame's less-sharp / less-flat cloud, searched by a k-d tree for the
-//     nearest point j (within 5 m), then along the ring-ordered array, at most 2.5 rings away, for the
-//     line or plane partners;
+//   scan-to-scan (C.1): the last frame's less-sharp / less-flat cloud, searched for the nearest point j
+//     (within 5 m), then along the ring-ordered array, at most 2.5 rings away, for the line or plane
+//     partners (both on the cloud's ring index, core/features/ring_index.hpp);
 //   scan-to-map (C.3): the 5 nearest map points (the 5th within 1 m), a line if their scatter is
 //     elongated (largest eigenvalue > 3 x the middle one), a plane if all 5 lie within 0.2 m of the
 //     least-squares plane A n = -1.
@@ -13,33 +13,34 @@
 
 #include "core/backend/backend.hpp"
 #include "core/features/feature_extraction.hpp"
+#include "core/features/ring_index.hpp"
 #include "core/mapping/feature_map.hpp"
 #include "core/search/kdtree.hpp"
 
 namespace canyon::features {
 
-// Consecutive points of a scan reference, boxed: the ring walks of C.1 skip a block that cannot hold a
-// better partner than the best found so far.
-struct RingBlock {
-  static constexpr std::size_t kPoints = 16;
-  float lo[3], hi[3];
-  int min_ring, max_ring;
-};
-
-// A previous frame's feature cloud, kept with its k-d tree (built on up to `threads` threads) and its
-// blocks for scan-to-scan matching.
+// A previous frame's feature cloud for scan-to-scan matching, kept with its ring index (built on up to
+// `threads` threads) and its runs of points on one ring: a ring-ordered cloud has one run a ring, and the
+// ring walks of C.1 cross whole runs. Throws InputError for a non-finite point or ring.
 class ScanReference {
  public:
+  struct Run {
+    std::size_t begin, end;
+    int ring;  // the integer part of `ring`, as the originals compare it
+  };
+
   ScanReference(FeatureCloud cloud, int threads);
-  const FeatureCloud& cloud() const { return *cloud_; }
-  const KdTree& tree() const { return *tree_; }  // only when size() > 0
-  const std::vector<RingBlock>& blocks() const { return blocks_; }  // block b: points [16 b, 16 b + 16)
-  std::size_t size() const { return cloud_->size(); }
+  const FeatureCloud& cloud() const { return cloud_; }
+  const RingIndex& index() const { return index_; }
+  std::size_t size() const { return cloud_.size(); }
+  const std::vector<Run>& runs() const { return runs_; }
+  std::size_t run_of(std::size_t k) const { return run_of_[k]; }
 
  private:
-  std::unique_ptr<FeatureCloud> cloud_;  // owned apart, so the tree's reference to its points stays valid
-  std::unique_ptr<KdTree> tree_;  // none for an empty cloud
-  std::vector<RingBlock> blocks_;  // the whole blocks only
+  FeatureCloud cloud_;
+  RingIndex index_;
+  std::vector<Run> runs_;
+  std::vector<uint32_t> run_of_;
 };
 
 struct ScanMatchParams {
@@ -53,7 +54,10 @@ struct ScanMatchParams {
 
 // Scan-to-scan (C.1). kLine: sharp points against the last less-sharp cloud, the nearest point j and the
 // nearest point l on another ring within the window give the line (j, l). kPlane: flat points against the
-// last less-flat cloud, j, the nearest l on j's ring and m on another ring span the plane.
+// last less-flat cloud, j, the nearest l on j's ring and m on another ring span the plane. The originals
+// find l and m by walking the ring-ordered cloud from j; the same partners come from searches of the rings
+// the walks cross, each point entering if the walks reach it (the first of the least distance in the walks'
+// order wins, as there).
 class ScanMatcher final : public FeatureMatcher {
  public:
   ScanMatcher(FeatureFactorKind kind, const FeatureCloud& queries, const ScanReference& reference,
@@ -62,8 +66,6 @@ class ScanMatcher final : public FeatureMatcher {
   FeatureFactor match(std::size_t i, const SweepPose& pose) const override;
 
  private:
-  FeatureFactor line(FeatureFactor f, Vec3f q, uint32_t j) const;
-  FeatureFactor plane(FeatureFactor f, Vec3f q, uint32_t j) const;
   FeatureFactorKind kind_;
   const FeatureCloud& queries_;
   const ScanReference& reference_;

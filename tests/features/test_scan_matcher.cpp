@@ -1,6 +1,7 @@
-// Scan-to-scan correspondences (C.1) on the real HDL-32E pair: ScanMatcher, which skips blocks of the
-// reference that cannot hold a better partner, finds exactly the partners of the originals' plain walk along
-// the ring-ordered reference (written out below as the spec gives it), with and without NOTE C.1's bound.
+// Scan-to-scan correspondences (C.1) on the real HDL-32E pair: ScanMatcher, which searches the rings of
+// the reference near the query, finds exactly the nearest point of a brute-force search and the partners of
+// the originals' plain walk along the ring-ordered reference (written out below as the spec gives it), with
+// and without NOTE C.1's bound.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -73,9 +74,13 @@ void expect_plain_walk_partners(FeatureFactorKind kind, const FeatureCloud& quer
   for (std::size_t i = 0; i < queries.size(); ++i) {
     const FeatureFactor f = matcher.match(i, pose);
     const Vec3f q = apply(interpolate_pose(pose, queries.s[i]), queries.points[i]);
-    uint32_t j;
-    float dj;
-    if (!ref.tree().nearest(q, params.max_squared_distance, j, dj)) {
+    std::size_t j = reference.size();  // the nearest by brute force: the least (distance, index) within the gate
+    float dj = params.max_squared_distance;
+    for (std::size_t k = 0; k < reference.size(); ++k) {
+      const float d = squared_distance(reference.points[k], q);
+      if (d < dj || (d == dj && j == reference.size())) dj = d, j = k;
+    }
+    if (j == reference.size()) {
       EXPECT_EQ(f.kind, FeatureFactorKind::kNone) << i;
       continue;
     }
@@ -86,6 +91,9 @@ void expect_plain_walk_partners(FeatureFactorKind kind, const FeatureCloud& quer
         continue;
       }
       ASSERT_EQ(f.kind, FeatureFactorKind::kLine) << i;
+      EXPECT_EQ(f.a.x, reference.points[j].x) << i;
+      EXPECT_EQ(f.a.y, reference.points[j].y) << i;
+      EXPECT_EQ(f.a.z, reference.points[j].z) << i;
       EXPECT_EQ(f.b.x, reference.points[w.l].x) << i;
       EXPECT_EQ(f.b.y, reference.points[w.l].y) << i;
       EXPECT_EQ(f.b.z, reference.points[w.l].z) << i;

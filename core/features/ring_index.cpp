@@ -1,0 +1,135 @@
+#include "core/features/ring_index.hpp"
+
+#include <cmath>
+#include <limits>
+#include <string>
+#include <utility>
+
+#include "core/parallel/host_tasks.hpp"
+#include "core/types/error.hpp"
+
+namespace canyon::features {
+
+double RingIndex::tangent(Vec3f p) {
+  const double xy = std::sqrt(double(p.x) * p.x + double(p.y) * p.y);
+  if (xy > 0.0) return double(p.z) / xy;
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  return p.z > 0.0f ? kInf : p.z < 0.0f ? -kInf : 0.0;
+}
+
+RingIndex::RingIndex(const FeatureCloud& cloud, int threads) {
+  const std::size_t n = cloud.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    const Vec3f& p = cloud.points[k];
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z) || !std::isfinite(cloud.ring[k]))
+      throw InputError("scan reference: point " + std::to_string(k) + " has a non-finite coordinate or ring");
+  }
+  // Ring numbers from the runs of equal rings (a ring-ordered cloud has one run a ring), then every point to
+  // its ring's slot in index order.
+  std::vector<int> numbers;
+  for (std::size_t k = 0; k < n; ++k) {
+    if (k == 0 || int(cloud.ring[k]) != int(cloud.ring[k - 1])) numbers.push_back(int(cloud.ring[k]));
+  }
+  std::sort(numbers.begin(), numbers.end());
+  numbers.erase(std::unique(numbers.begin(), numbers.end()), numbers.end());
+  std::vector<uint32_t> slot(n), count(numbers.size(), 0);
+  for (std::size_t k = 0; k < n; ++k) {
+    if (k == 0 || int(cloud.ring[k]) != int(cloud.ring[k - 1]))
+      slot[k] = uint32_t(std::lower_bound(numbers.begin(), numbers.end(), int(cloud.ring[k])) - numbers.begin());
+    else
+      slot[k] = slot[k - 1];
+    ++count[slot[k]];
+  }
+  rings_.resize(numbers.size());
+  uint32_t offset = 0;
+  for (std::size_t r = 0; r < numbers.size(); ++r) {
+    rings_[r] = Ring{numbers[r], offset, offset + count[r], 0.0, 0.0, 0.0, 0.0};
+    offset += count[r];
+  }
+  index_.resize(n);
+  std::vector<uint32_t> next(numbers.size());
+  for (std::size_t r = 0; r < numbers.size(); ++r) next[r] = rings_[r].begin;
+  for (std::size_t k = 0; k < n; ++k) index_[next[slot[k]]++] = uint32_t(k);
+
+  // Each ring by (azimuth, index), on its own.
+  points_.resize(n);
+  azimuth_.resize(n);
+  run_tasks(rings_.size(), threads, [&](std::size_t r) {
+    Ring& ring = rings_[r];
+    std::vector<std::pair<float, uint32_t>> order;
+    order.reserve(ring.end - ring.begin);
+    for (uint32_t i = ring.begin; i < ring.end; ++i) {
+      const Vec3f& p = cloud.points[index_[i]];
+      order.emplace_back(pseudo_azimuth(p.x, p.y), index_[i]);
+    }
+    std::sort(order.begin(), order.end());
+    constexpr double kInf = std::numeric_limits<double>::infinity();
+    ring.tan_lo = kInf;
+    ring.tan_hi = -kInf;
+    bool origin = false;  // a point with no elevation: its ring's band is everything
+    for (uint32_t i = ring.begin; i < ring.end; ++i) {
+      const auto& [key, k] = order[i - ring.begin];
+      const Vec3f& p = cloud.points[k];
+      points_[i] = p;
+      azimuth_[i] = key;
+      index_[i] = k;
+      origin = origin || (p.x == 0.0f && p.y == 0.0f && p.z == 0.0f);
+      ring.tan_lo = std::min(ring.tan_lo, tangent(p));
+      ring.tan_hi = std::max(ring.tan_hi, tangent(p));
+    }
+    if (origin) ring.tan_lo = -kInf, ring.tan_hi = kInf;
+    ring.scale_lo = 1.0 / (1.0 + ring.tan_lo * ring.tan_lo);
+    ring.scale_hi = 1.0 / (1.0 + ring.tan_hi * ring.tan_hi);
+  });
+}
+
+const RingIndex::Ring* RingIndex::find(int ring) const {
+  const auto it = std::lower_bound(rings_.begin(), rings_.end(), ring, [](const Ring& r, int v) { return r.ring < v; });
+  return it != rings_.end() && it->ring == ring ? &*it : nullptr;
+}
+
+// q lies at least |q| sin(a) from every point of the band, a being its angle to the band's nearer edge e:
+// in tangents, |q_xy|^2 (tan_q - tan_e)^2 / (1 + tan_e^2).
+double RingIndex::band_bound(const Ring& r, double qxy2, double tan_q) {
+  double edge, scale;
+  if (tan_q > r.tan_hi) {
+    edge = r.tan_hi, scale = r.scale_hi;
+  } else if (tan_q < r.tan_lo) {
+    edge = r.tan_lo, scale = r.scale_lo;
+  } else {
+    return 0.0;
+  }
+  if (!std::isfinite(edge) || !std::isfinite(tan_q)) return 0.0;
+  return qxy2 * (tan_q - edge) * (tan_q - edge) * scale;
+}
+
+bool RingIndex::nearest(Vec3f q, float max_squared_distance, uint32_t& index, float& squared_distance) const {
+  struct Nearest {
+    float d;
+    uint32_t k = std::numeric_limits<uint32_t>::max();
+    float bound() const { return d; }
+    void offer(uint32_t i, float di) {
+      if (di < d || (di == d && i < k)) d = di, k = i;
+    }
+  } best{max_squared_distance};
+  // The ring whose band lies nearest first, for a small bound early; then every other ring within it.
+  if (rings_.empty()) return false;
+  const double qxy2 = double(q.x) * q.x + double(q.y) * q.y, tan_q = tangent(q);
+  thread_local std::vector<double> bounds;
+  bounds.resize(rings_.size());
+  std::size_t first = 0;
+  for (std::size_t r = 0; r < rings_.size(); ++r) {
+    bounds[r] = band_bound(rings_[r], qxy2, tan_q);
+    if (bounds[r] < bounds[first]) first = r;
+  }
+  walk(rings_[first], q, best);
+  for (std::size_t r = 0; r < rings_.size(); ++r) {
+    if (r != first && !(bounds[r] > double(best.d) * (1.0 + 1e-5))) walk(rings_[r], q, best);
+  }
+  if (best.k == std::numeric_limits<uint32_t>::max()) return false;
+  index = best.k;
+  squared_distance = best.d;
+  return true;
+}
+
+}  // namespace canyon::features

@@ -1,0 +1,116 @@
+#pragma once
+// Nearest points of a feature cloud searched on the scan's own geometry, for C.1's scan-to-scan matching.
+// A ring (the integer part of `ring`) is a cone of points about the sensor, kept sorted by azimuth. A point
+// at azimuth phi lies at least |q_xy| sin|phi - phi_q| from q (the distance to its vertical half-plane), and
+// a ring whose elevation tangents span [lo, hi] at least |q| sin of q's angle to that band: a search walks a
+// ring both ways from q's azimuth until the bound passes its best, and skips rings whose band lies beyond
+// it. Building it sorts each ring by azimuth (a few hundred points); a k-d tree over a 17k-point less-flat
+// cloud cost 3-4x as much a frame, and could not answer "the nearest point on this ring".
+// Ties go to the lower index, as the k-d tree's (core/search/kdtree.hpp).
+#include <algorithm>
+#include <cstdint>
+#include <vector>
+
+#include "core/features/feature_extraction.hpp"
+#include "core/math/distance.hpp"
+
+namespace canyon::features {
+
+class RingIndex {
+ public:
+  // Throws InputError for a non-finite point or ring. Keeps no reference to the cloud.
+  RingIndex(const FeatureCloud& cloud, int threads);
+
+  // The nearest point within sqrt(max_squared_distance), the lowest index of equals; false when none is.
+  bool nearest(Vec3f q, float max_squared_distance, uint32_t& index, float& squared_distance) const;
+
+  // Offers visitor.offer(index, squared distance) the points of `ring` from q's azimuth outward until none
+  // further can lie within visitor.bound() (a squared distance, which may fall as it goes); points beyond it
+  // may be offered too. Nothing for a ring the cloud does not have.
+  template <typename Visitor>
+  void search(int ring, Vec3f q, Visitor& visitor) const;
+
+ private:
+  struct Ring {
+    int ring;
+    uint32_t begin, end;    // its points in points_
+    double tan_lo, tan_hi;      // the band of its elevation tangents z / |xy|
+    double scale_lo, scale_hi;  // 1 / (1 + tan^2) at either edge
+  };
+  const Ring* find(int ring) const;
+  // A lower bound of the squared distance from q to ring r, given |q_xy|^2 and q's elevation tangent.
+  static double band_bound(const Ring& r, double qxy2, double tan_q);
+  static double tangent(Vec3f p);  // z / |xy|, +-inf on the axis (0 at the origin)
+  template <typename Visitor>
+  void walk(const Ring& r, Vec3f q, Visitor& visitor) const;
+
+  std::vector<Ring> rings_;      // by ring number
+  std::vector<Vec3f> points_;    // ring by ring, each by azimuth
+  std::vector<float> azimuth_;   // their sort keys (pseudo_azimuth)
+  std::vector<uint32_t> index_;  // their indices in the cloud
+};
+
+// A monotone stand-in for atan2(y, x) taken in [0, 2 pi): in [0, 4), no trigonometry. (0, 0) maps to 0,
+// the +x direction.
+inline float pseudo_azimuth(float x, float y) {
+  const float sum = std::abs(x) + std::abs(y);
+  if (!(sum > 0.0f)) return 0.0f;
+  const float p = x / sum;
+  return y < 0.0f ? 3.0f + p : 1.0f - p;
+}
+
+// The points of a ring from q's azimuth, both ways round, each way until a point's half-plane bound passes
+// the visitor's bound. The bound depends only on the angle to q's azimuth and grows with it up to 180
+// degrees, so the points left between the two stops lie beyond it too. In double, where products of floats
+// are exact; the margin covers the float rounding of the distances the visitor compares.
+template <typename Visitor>
+void RingIndex::walk(const Ring& r, Vec3f q, Visitor& visitor) const {
+  const std::size_t n = r.end - r.begin;
+  if (n == 0) return;
+  const double qx = q.x, qy = q.y, qxy2 = qx * qx + qy * qy;
+  const auto beyond = [&](std::size_t k) {
+    double px = points_[k].x, py = points_[k].y;
+    if (px == 0.0 && py == 0.0) px = 1.0;  // on the axis: sorted as the +x direction, bounded as it
+    const double dot = qx * px + qy * py;
+    double bound = qxy2;
+    if (dot > 0.0) {
+      const double cross = qx * py - qy * px;
+      bound = cross * cross / (px * px + py * py);
+    }
+    return bound > double(visitor.bound()) * (1.0 + 1e-5);
+  };
+  const float* first = azimuth_.data() + r.begin;
+  const std::size_t start = std::size_t(std::lower_bound(first, first + n, pseudo_azimuth(q.x, q.y)) - first);
+  std::size_t ups = 0, downs = 0;  // points taken each way: up from start, down from start - 1 (mod n)
+  bool going_up = true, going_down = true;
+  while (ups + downs < n && (going_up || going_down)) {
+    if (going_up) {
+      const std::size_t k = r.begin + (start + ups) % n;
+      if (beyond(k)) {
+        going_up = false;
+      } else {
+        visitor.offer(index_[k], squared_distance(points_[k], q));
+        ++ups;
+      }
+    }
+    if (going_down && ups + downs < n) {
+      const std::size_t k = r.begin + (start + n - 1 - downs) % n;
+      if (beyond(k)) {
+        going_down = false;
+      } else {
+        visitor.offer(index_[k], squared_distance(points_[k], q));
+        ++downs;
+      }
+    }
+  }
+}
+
+template <typename Visitor>
+void RingIndex::search(int ring, Vec3f q, Visitor& visitor) const {
+  const Ring* r = find(ring);
+  if (!r) return;
+  const double qxy2 = double(q.x) * q.x + double(q.y) * q.y;
+  if (!(band_bound(*r, qxy2, tangent(q)) > double(visitor.bound()) * (1.0 + 1e-5))) walk(*r, q, visitor);
+}
+
+}  // namespace canyon::features
