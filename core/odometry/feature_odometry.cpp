@@ -5,6 +5,7 @@
 
 #include "core/odometry/frame_health.hpp"
 #include "core/odometry/scan_to_scan.hpp"
+#include "core/parallel/host_tasks.hpp"
 #include "core/registration/methods.hpp"
 #include "core/types/error.hpp"
 
@@ -16,14 +17,19 @@ using mapping::FeatureClass;
 
 bool usable(const Eigen::Isometry3d& T) { return T.matrix().allFinite(); }
 
-// loam_velodyne's TransformToEnd: p_end = T_start_end^-1 T(s) p.
-void move_to_end(FeatureCloud& c, const Eigen::Isometry3d& T_start_end) {
+// loam_velodyne's TransformToEnd: p_end = T_start_end^-1 T(s) p, in blocks on the backend's host threads
+// (each point on its own: the same result on any number).
+void move_to_end(FeatureCloud& c, const Eigen::Isometry3d& T_start_end, int threads) {
   const SweepPose pose = sweep_pose(T_start_end);
   const Rigidf T_end_start = to_rigidf(T_start_end.inverse());
-  for (std::size_t i = 0; i < c.size(); ++i) {
-    c.points[i] = apply(T_end_start, apply(interpolate_pose(pose, c.s[i]), c.points[i]));
-    c.s[i] = 1.0f;
-  }
+  const std::size_t blocks = block_count(c.size(), threads, 2048);
+  run_tasks(blocks, threads, [&](std::size_t b) {
+    const Block r = block(c.size(), blocks, b);
+    for (std::size_t i = r.begin; i < r.end; ++i) {
+      c.points[i] = apply(T_end_start, apply(interpolate_pose(pose, c.s[i]), c.points[i]));
+      c.s[i] = 1.0f;
+    }
+  });
 }
 
 // loam_velodyne's accumulateRotation with its ad-hoc gain on yaw and on the forward translation (NOTE C.2).
@@ -228,8 +234,8 @@ FrameResult FeatureOdometry::add_frame(const PointCloud& scan, double stamp) {
     guess = tracked_ * velocity_;  // F-LOAM's constant-velocity prediction
   }
   if (variant_.deskew && !first) {
-    move_to_end(f.less_sharp, odometry.T_start_end);
-    move_to_end(f.less_flat, odometry.T_start_end);
+    move_to_end(f.less_sharp, odometry.T_start_end, backend_.host_threads());
+    move_to_end(f.less_flat, odometry.T_start_end, backend_.host_threads());
   }
   if (variant_.scan_to_scan) {
     last_corners_ = std::make_unique<features::ScanReference>(f.less_sharp, backend_.host_threads());
