@@ -1,9 +1,9 @@
 #include "core/features/ring_index.hpp"
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <string>
-#include <utility>
 
 #include "core/parallel/host_tasks.hpp"
 #include "core/types/error.hpp"
@@ -56,11 +56,15 @@ RingIndex::RingIndex(const FeatureCloud& cloud, int threads) {
   azimuth_.resize(n);
   run_tasks(rings_.size(), threads, [&](std::size_t r) {
     Ring& ring = rings_[r];
-    std::vector<std::pair<float, uint32_t>> order;
+    // (azimuth key, index) as one integer: the key is a non-negative float, whose bits order like it.
+    std::vector<uint64_t> order;
     order.reserve(ring.end - ring.begin);
     for (uint32_t i = ring.begin; i < ring.end; ++i) {
       const Vec3f& p = cloud.points[index_[i]];
-      order.emplace_back(pseudo_azimuth(p.x, p.y), index_[i]);
+      const float key = pseudo_azimuth(p.x, p.y);
+      uint32_t bits;
+      std::memcpy(&bits, &key, sizeof bits);
+      order.push_back(uint64_t(bits) << 32 | index_[i]);
     }
     std::sort(order.begin(), order.end());
     constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -68,14 +72,15 @@ RingIndex::RingIndex(const FeatureCloud& cloud, int threads) {
     ring.tan_hi = -kInf;
     bool origin = false;  // a point with no elevation: its ring's band is everything
     for (uint32_t i = ring.begin; i < ring.end; ++i) {
-      const auto& [key, k] = order[i - ring.begin];
+      const uint32_t k = uint32_t(order[i - ring.begin]), bits = uint32_t(order[i - ring.begin] >> 32);
       const Vec3f& p = cloud.points[k];
       points_[i] = p;
-      azimuth_[i] = key;
+      std::memcpy(&azimuth_[i], &bits, sizeof bits);
       index_[i] = k;
       origin = origin || (p.x == 0.0f && p.y == 0.0f && p.z == 0.0f);
-      ring.tan_lo = std::min(ring.tan_lo, tangent(p));
-      ring.tan_hi = std::max(ring.tan_hi, tangent(p));
+      const double t = tangent(p);
+      ring.tan_lo = std::min(ring.tan_lo, t);
+      ring.tan_hi = std::max(ring.tan_hi, t);
     }
     if (origin) ring.tan_lo = -kInf, ring.tan_hi = kInf;
     ring.scale_lo = 1.0 / (1.0 + ring.tan_lo * ring.tan_lo);
@@ -86,21 +91,6 @@ RingIndex::RingIndex(const FeatureCloud& cloud, int threads) {
 const RingIndex::Ring* RingIndex::find(int ring) const {
   const auto it = std::lower_bound(rings_.begin(), rings_.end(), ring, [](const Ring& r, int v) { return r.ring < v; });
   return it != rings_.end() && it->ring == ring ? &*it : nullptr;
-}
-
-// q lies at least |q| sin(a) from every point of the band, a being its angle to the band's nearer edge e:
-// in tangents, |q_xy|^2 (tan_q - tan_e)^2 / (1 + tan_e^2).
-double RingIndex::band_bound(const Ring& r, double qxy2, double tan_q) {
-  double edge, scale;
-  if (tan_q > r.tan_hi) {
-    edge = r.tan_hi, scale = r.scale_hi;
-  } else if (tan_q < r.tan_lo) {
-    edge = r.tan_lo, scale = r.scale_lo;
-  } else {
-    return 0.0;
-  }
-  if (!std::isfinite(edge) || !std::isfinite(tan_q)) return 0.0;
-  return qxy2 * (tan_q - edge) * (tan_q - edge) * scale;
 }
 
 bool RingIndex::nearest(Vec3f q, float max_squared_distance, uint32_t& index, float& squared_distance) const {
@@ -115,12 +105,13 @@ bool RingIndex::nearest(Vec3f q, float max_squared_distance, uint32_t& index, fl
   // The ring whose band lies nearest first, for a small bound early; then every other ring within it.
   if (rings_.empty()) return false;
   const double qxy2 = double(q.x) * q.x + double(q.y) * q.y, tan_q = tangent(q);
-  thread_local std::vector<double> bounds;
+  thread_local std::vector<double> bounds;  // a scan's rings: a few dozen
   bounds.resize(rings_.size());
   std::size_t first = 0;
+  double least = std::numeric_limits<double>::infinity();
   for (std::size_t r = 0; r < rings_.size(); ++r) {
     bounds[r] = band_bound(rings_[r], qxy2, tan_q);
-    if (bounds[r] < bounds[first]) first = r;
+    if (bounds[r] < least) least = bounds[r], first = r;
   }
   walk(rings_[first], q, best);
   for (std::size_t r = 0; r < rings_.size(); ++r) {

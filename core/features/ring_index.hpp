@@ -105,6 +105,14 @@ void RingIndex::walk(const Ring& r, Vec3f q, Visitor& visitor) const {
   }
 }
 
+// q lies at least |q| sin(a) from every point of the band, a being its angle to the band's nearer edge e:
+// in tangents, |q_xy|^2 (tan_q - tan_e)^2 / (1 + tan_e^2); 0 inside the band, and for q on the axis.
+inline double RingIndex::band_bound(const Ring& r, double qxy2, double tan_q) {
+  if (!(qxy2 > 0.0)) return 0.0;
+  const double gap = tan_q - std::min(std::max(tan_q, r.tan_lo), r.tan_hi);
+  return qxy2 * gap * gap * (tan_q < r.tan_lo ? r.scale_lo : r.scale_hi);
+}
+
 template <typename Visitor>
 void RingIndex::search(int ring, Vec3f q, Visitor& visitor) const {
   const Ring* r = find(ring);
