@@ -78,7 +78,7 @@ class Partners {
   Partners(FeatureFactorKind kind, const ScanReference& ref, const Walks& w, int scan, float gate)
       : kind_(kind), ref_(ref), w_(w), scan_(scan), best_{Best{gate}, Best{gate}} {}
 
-  void find(Vec3f q) {
+  void find(const RingIndex::Probe& q) {
     // The rings the walks cross and what their points compete for (a bit each).
     struct Crossed {
       int ring;
@@ -190,12 +190,13 @@ FeatureFactor ScanMatcher::match(std::size_t i, const SweepPose& pose) const {
   const Vec3f q = apply(interpolate_pose(pose, f.s), f.point);
   uint32_t j;
   float dj;
-  if (!reference_.index().nearest(q, params_.max_squared_distance, j, dj)) return f;
+  const RingIndex::Probe probe = RingIndex::probe(q);
+  if (!reference_.index().nearest(probe, params_.max_squared_distance, j, dj)) return f;
   const int scan = ring_of(reference_.cloud(), j);
   const Walks w = walks_from(reference_, j, forward_bound(params_, queries_.size(), reference_.size()), scan,
                              params_.ring_window);
   Partners partners(kind_, reference_, w, scan, params_.max_squared_distance);
-  partners.find(q);
+  partners.find(probe);
   const FeatureCloud& ref = reference_.cloud();
   return kind_ == FeatureFactorKind::kLine ? line_factor(f, ref, j, partners.best(0))
                                            : plane_factor(f, ref, j, partners.best(0), partners.best(1));

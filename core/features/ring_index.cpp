@@ -43,7 +43,7 @@ RingIndex::RingIndex(const FeatureCloud& cloud, int threads) {
   rings_.resize(numbers.size());
   uint32_t offset = 0;
   for (std::size_t r = 0; r < numbers.size(); ++r) {
-    rings_[r] = Ring{numbers[r], offset, offset + count[r], 0.0, 0.0, 0.0, 0.0};
+    rings_[r] = Ring{numbers[r], offset, offset + count[r], 0.0, 0.0, 0.0, 0.0, uint32_t(r * (kBuckets + 1))};
     offset += count[r];
   }
   index_.resize(n);
@@ -54,6 +54,7 @@ RingIndex::RingIndex(const FeatureCloud& cloud, int threads) {
   // Each ring by (azimuth, index), on its own.
   points_.resize(n);
   azimuth_.resize(n);
+  buckets_.resize(rings_.size() * (kBuckets + 1));
   run_tasks(rings_.size(), threads, [&](std::size_t r) {
     Ring& ring = rings_[r];
     // (azimuth key, index) as one integer: the key is a non-negative float, whose bits order like it.
@@ -83,6 +84,16 @@ RingIndex::RingIndex(const FeatureCloud& cloud, int threads) {
       ring.tan_hi = std::max(ring.tan_hi, t);
     }
     if (origin) ring.tan_lo = -kInf, ring.tan_hi = kInf;
+    // Bucket b holds the keys in [4 b / kBuckets, 4 (b + 1) / kBuckets); the last also the key 4.
+    uint32_t* table = buckets_.data() + ring.buckets;
+    const float* keys = azimuth_.data() + ring.begin;
+    const uint32_t size = ring.end - ring.begin;
+    uint32_t at = 0;
+    for (std::size_t b = 0; b < kBuckets; ++b) {
+      while (at < size && std::min(std::size_t(keys[at] * (kBuckets / 4.0f)), kBuckets - 1) < b) ++at;
+      table[b] = at;
+    }
+    table[kBuckets] = size;
     ring.scale_lo = 1.0 / (1.0 + ring.tan_lo * ring.tan_lo);
     ring.scale_hi = 1.0 / (1.0 + ring.tan_hi * ring.tan_hi);
   });
@@ -93,7 +104,7 @@ const RingIndex::Ring* RingIndex::find(int ring) const {
   return it != rings_.end() && it->ring == ring ? &*it : nullptr;
 }
 
-bool RingIndex::nearest(Vec3f q, float max_squared_distance, uint32_t& index, float& squared_distance) const {
+bool RingIndex::nearest(const Probe& q, float max_squared_distance, uint32_t& index, float& squared_distance) const {
   struct Nearest {
     float d;
     uint32_t k = std::numeric_limits<uint32_t>::max();
@@ -104,18 +115,22 @@ bool RingIndex::nearest(Vec3f q, float max_squared_distance, uint32_t& index, fl
   } best{max_squared_distance};
   // The ring whose band lies nearest first, for a small bound early; then every other ring within it.
   if (rings_.empty()) return false;
-  const double qxy2 = double(q.x) * q.x + double(q.y) * q.y, tan_q = tangent(q);
   thread_local std::vector<double> bounds;  // a scan's rings: a few dozen
   bounds.resize(rings_.size());
   std::size_t first = 0;
   double least = std::numeric_limits<double>::infinity();
   for (std::size_t r = 0; r < rings_.size(); ++r) {
-    bounds[r] = band_bound(rings_[r], qxy2, tan_q);
+    bounds[r] = band_bound(rings_[r], q);
     if (bounds[r] < least) least = bounds[r], first = r;
   }
+  // Outward from it by ring number, which mostly follows elevation: near bands first, while the best falls.
+  const auto visit = [&](std::size_t r) {
+    if (!(bounds[r] > double(best.d) * (1.0 + 1e-5))) walk(rings_[r], q, best);
+  };
   walk(rings_[first], q, best);
-  for (std::size_t r = 0; r < rings_.size(); ++r) {
-    if (r != first && !(bounds[r] > double(best.d) * (1.0 + 1e-5))) walk(rings_[r], q, best);
+  for (std::size_t step = 1; step < rings_.size(); ++step) {
+    if (first >= step) visit(first - step);
+    if (first + step < rings_.size()) visit(first + step);
   }
   if (best.k == std::numeric_limits<uint32_t>::max()) return false;
   index = best.k;

@@ -104,7 +104,7 @@ void expect_brute_force_answers(const FeatureCloud& c, int rings) {
       const Found want = brute_force(c, q, gate, [](std::size_t) { return true; });
       uint32_t k = kNone;
       float d = -1.0f;
-      const bool hit = index.nearest(q, gate, k, d);
+      const bool hit = index.nearest(RingIndex::probe(q), gate, k, d);
       ASSERT_EQ(hit, want.index != kNone) << q.x << " " << q.y << " " << q.z;
       if (!hit) continue;
       ++found;
@@ -115,14 +115,14 @@ void expect_brute_force_answers(const FeatureCloud& c, int rings) {
       for (const int r : {ring - 1, ring, ring + 1}) {
         const Found on_ring = brute_force(c, q, gate, [&](std::size_t i) { return int(c.ring[i]) == r; });
         OnRing v{{kNone, gate}};
-        index.search(r, q, v);
+        index.search(r, RingIndex::probe(q), v);
         EXPECT_EQ(v.best.index, on_ring.index) << "ring " << r;
       }
     }
     if (gate >= 1.0f) EXPECT_GT(found, 1000u);
   }
   OnRing none{{kNone, 25.0f}};
-  index.search(rings + 5, c.points[0], none);  // a ring the cloud does not have
+  index.search(rings + 5, RingIndex::probe(c.points[0]), none);  // a ring the cloud does not have
   EXPECT_EQ(none.best.index, kNone);
 }
 
@@ -145,9 +145,9 @@ TEST(RingIndex, PointsOnTheAxisAndAtTheOriginAreFound) {
   const RingIndex index(c, 1);
   uint32_t k;
   float d;
-  ASSERT_TRUE(index.nearest(Vec3f{0.01f, 0.0f, 2.4f}, 1.0f, k, d));
+  ASSERT_TRUE(index.nearest(RingIndex::probe(Vec3f{0.01f, 0.0f, 2.4f}), 1.0f, k, d));
   EXPECT_EQ(c.points[k].z, 2.5f);
-  ASSERT_TRUE(index.nearest(Vec3f{0.0f, 0.02f, 0.01f}, 1.0f, k, d));
+  ASSERT_TRUE(index.nearest(RingIndex::probe(Vec3f{0.0f, 0.02f, 0.01f}), 1.0f, k, d));
   EXPECT_EQ(c.points[k].z, 0.0f);
 }
 
@@ -155,7 +155,7 @@ TEST(RingIndex, EmptyCloudAndNonFinitePoints) {
   const RingIndex empty(FeatureCloud{}, 2);
   uint32_t k;
   float d;
-  EXPECT_FALSE(empty.nearest(Vec3f{1, 2, 3}, 25.0f, k, d));
+  EXPECT_FALSE(empty.nearest(RingIndex::probe(Vec3f{1, 2, 3}), 25.0f, k, d));
   FeatureCloud c = scan_like(2, 50, false, 4);
   c.points[17].y = std::numeric_limits<float>::quiet_NaN();
   try {
