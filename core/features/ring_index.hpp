@@ -8,6 +8,7 @@
 // cloud cost 3-4x as much a frame, and could not answer "the nearest point on this ring".
 // Ties go to the lower index, as the k-d tree's (core/search/kdtree.hpp).
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -53,7 +54,7 @@ class RingIndex {
  private:
   struct Ring {
     int ring;
-    uint32_t begin, end;    // its points in points_
+    uint32_t begin, end;        // its points in points_
     double tan_lo, tan_hi;      // the band of its elevation tangents z / |xy|
     double scale_lo, scale_hi;  // 1 / (1 + tan^2) at either edge
     uint32_t buckets;           // its kBuckets + 1 bucket starts in buckets_
