@@ -35,8 +35,8 @@ struct Walks {
 };
 
 Walks walks_from(const ScanReference& ref, std::size_t j, std::size_t bound, int scan, float window) {
-  const std::vector<ScanReference::Run>& runs = ref.runs();
-  const std::size_t r = ref.run_of(j);
+  const std::vector<RingIndex::Run>& runs = ref.index().runs();
+  const std::size_t r = ref.index().run_of(j);
   Walks w{j, std::max(bound, j + 1), 0};
   for (std::size_t i = r + 1; i < runs.size() && runs[i].begin < w.forward_end; ++i) {
     if (runs[i].ring > scan + window) {
@@ -125,8 +125,8 @@ class Partners {
   // visit(ring, competition) for each run that the walks enter and whose points compete.
   template <typename Visit>
   void pieces(const Visit& visit) const {
-    const std::vector<ScanReference::Run>& runs = ref_.runs();
-    const std::size_t r = ref_.run_of(w_.j);
+    const std::vector<RingIndex::Run>& runs = ref_.index().runs();
+    const std::size_t r = ref_.index().run_of(w_.j);
     for (std::size_t i = r; i < runs.size() && runs[i].begin < w_.forward_end; ++i) {
       const int c = competition(kind_, true, runs[i].ring, scan_);
       if (c >= 0 && std::max(runs[i].begin, w_.j + 1) < std::min(runs[i].end, w_.forward_end)) visit(runs[i].ring, c);
@@ -169,15 +169,6 @@ FeatureFactor plane_factor(FeatureFactor f, const FeatureCloud& ref, uint32_t j,
 }
 
 }  // namespace
-
-ScanReference::ScanReference(FeatureCloud cloud, int threads)
-    : cloud_(std::move(cloud)), index_(cloud_, threads), run_of_(cloud_.size()) {
-  for (std::size_t k = 0; k < cloud_.size(); ++k) {
-    if (runs_.empty() || ring_of(cloud_, k) != runs_.back().ring) runs_.push_back(Run{k, k, ring_of(cloud_, k)});
-    runs_.back().end = k + 1;
-    run_of_[k] = uint32_t(runs_.size() - 1);
-  }
-}
 
 ScanMatcher::ScanMatcher(FeatureFactorKind kind, const FeatureCloud& queries, const ScanReference& reference,
                          const ScanMatchParams& params)

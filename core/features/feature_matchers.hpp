@@ -9,6 +9,7 @@
 //     elongated (largest eigenvalue > 3 x the middle one), a plane if all 5 lie within 0.2 m of the
 //     least-squares plane A n = -1.
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "core/backend/backend.hpp"
@@ -20,27 +21,18 @@
 namespace canyon::features {
 
 // A previous frame's feature cloud for scan-to-scan matching, kept with its ring index (built on up to
-// `threads` threads) and its runs of points on one ring: a ring-ordered cloud has one run a ring, and the
-// ring walks of C.1 cross whole runs. Throws InputError for a non-finite point or ring.
+// `threads` threads), whose runs of points on one ring are what the ring walks of C.1 cross (a ring-ordered
+// cloud has one run a ring). Throws InputError for a non-finite point or ring.
 class ScanReference {
  public:
-  struct Run {
-    std::size_t begin, end;
-    int ring;  // the integer part of `ring`, as the originals compare it
-  };
-
-  ScanReference(FeatureCloud cloud, int threads);
+  ScanReference(FeatureCloud cloud, int threads) : cloud_(std::move(cloud)), index_(cloud_, threads) {}
   const FeatureCloud& cloud() const { return cloud_; }
   const RingIndex& index() const { return index_; }
   std::size_t size() const { return cloud_.size(); }
-  const std::vector<Run>& runs() const { return runs_; }
-  std::size_t run_of(std::size_t k) const { return run_of_[k]; }
 
  private:
   FeatureCloud cloud_;
   RingIndex index_;
-  std::vector<Run> runs_;
-  std::vector<uint32_t> run_of_;
 };
 
 struct ScanMatchParams {

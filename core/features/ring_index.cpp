@@ -24,21 +24,23 @@ RingIndex::RingIndex(const FeatureCloud& cloud, int threads) {
     if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z) || !std::isfinite(cloud.ring[k]))
       throw InputError("scan reference: point " + std::to_string(k) + " has a non-finite coordinate or ring");
   }
-  // Ring numbers from the runs of equal rings (a ring-ordered cloud has one run a ring), then every point to
-  // its ring's slot in index order.
-  std::vector<int> numbers;
+  // The runs of equal rings (a ring-ordered cloud has one a ring), the ring numbers they hold, then every
+  // point to its ring in index order.
+  run_of_.resize(n);
   for (std::size_t k = 0; k < n; ++k) {
-    if (k == 0 || int(cloud.ring[k]) != int(cloud.ring[k - 1])) numbers.push_back(int(cloud.ring[k]));
+    const int ring = int(cloud.ring[k]);
+    if (runs_.empty() || ring != runs_.back().ring) runs_.push_back(Run{k, k, ring});
+    runs_.back().end = k + 1;
+    run_of_[k] = uint32_t(runs_.size() - 1);
   }
+  std::vector<int> numbers;
+  for (const Run& run : runs_) numbers.push_back(run.ring);
   std::sort(numbers.begin(), numbers.end());
   numbers.erase(std::unique(numbers.begin(), numbers.end()), numbers.end());
-  std::vector<uint32_t> slot(n), count(numbers.size(), 0);
-  for (std::size_t k = 0; k < n; ++k) {
-    if (k == 0 || int(cloud.ring[k]) != int(cloud.ring[k - 1]))
-      slot[k] = uint32_t(std::lower_bound(numbers.begin(), numbers.end(), int(cloud.ring[k])) - numbers.begin());
-    else
-      slot[k] = slot[k - 1];
-    ++count[slot[k]];
+  std::vector<uint32_t> slot(runs_.size()), count(numbers.size(), 0);
+  for (std::size_t i = 0; i < runs_.size(); ++i) {
+    slot[i] = uint32_t(std::lower_bound(numbers.begin(), numbers.end(), runs_[i].ring) - numbers.begin());
+    count[slot[i]] += uint32_t(runs_[i].end - runs_[i].begin);
   }
   rings_.resize(numbers.size());
   uint32_t offset = 0;
@@ -49,7 +51,9 @@ RingIndex::RingIndex(const FeatureCloud& cloud, int threads) {
   index_.resize(n);
   std::vector<uint32_t> next(numbers.size());
   for (std::size_t r = 0; r < numbers.size(); ++r) next[r] = rings_[r].begin;
-  for (std::size_t k = 0; k < n; ++k) index_[next[slot[k]]++] = uint32_t(k);
+  for (std::size_t i = 0; i < runs_.size(); ++i) {
+    for (std::size_t k = runs_[i].begin; k < runs_[i].end; ++k) index_[next[slot[i]]++] = uint32_t(k);
+  }
 
   // Each ring by (azimuth, index), on its own.
   points_.resize(n);

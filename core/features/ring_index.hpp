@@ -31,6 +31,14 @@ class RingIndex {
   // Throws InputError for a non-finite point or ring. Keeps no reference to the cloud.
   RingIndex(const FeatureCloud& cloud, int threads);
 
+  // The maximal runs of consecutive points on one ring, in index order.
+  struct Run {
+    std::size_t begin, end;
+    int ring;  // the integer part of `ring`, as the originals compare it
+  };
+  const std::vector<Run>& runs() const { return runs_; }
+  std::size_t run_of(std::size_t k) const { return run_of_[k]; }
+
   // A query point with what every search from it needs, worked out once.
   struct Probe {
     Vec3f q;
@@ -81,6 +89,8 @@ class RingIndex {
   std::vector<float> azimuth_;   // their sort keys (pseudo_azimuth)
   std::vector<uint32_t> index_;  // their indices in the cloud
   std::vector<uint32_t> buckets_;
+  std::vector<Run> runs_;
+  std::vector<uint32_t> run_of_;  // each point's run
 };
 
 // The points of a ring from q's azimuth, both ways round, each way until a point's half-plane bound passes
