@@ -15,31 +15,50 @@ constexpr std::size_t kReduceChunk = 256;
 
 }  // namespace
 
-void Backend::match_features(const FeatureMatcher& matcher, const SweepPose& pose, std::vector<FeatureFactor>& factors) {
-  const std::size_t n = matcher.size();
-  factors.resize(n);
-  run_tasks((n + kMatchBlock - 1) / kMatchBlock, host_threads(), [&](std::size_t b) {
-    const std::size_t end = std::min(n, (b + 1) * kMatchBlock);
-    for (std::size_t i = b * kMatchBlock; i < end; ++i) factors[i] = matcher.match(i, pose);
+void Backend::match_features(const std::vector<const FeatureMatcher*>& matchers, const SweepPose& pose,
+                             std::vector<std::vector<FeatureFactor>>& factors) {
+  // Block b of all matchers together: first[m] is the first block of matcher m.
+  std::vector<std::size_t> first(matchers.size() + 1, 0);
+  factors.resize(matchers.size());
+  for (std::size_t m = 0; m < matchers.size(); ++m) {
+    factors[m].resize(matchers[m]->size());
+    first[m + 1] = first[m] + (matchers[m]->size() + kMatchBlock - 1) / kMatchBlock;
+  }
+  run_tasks(first.back(), host_threads(), [&](std::size_t b) {
+    const std::size_t m = std::size_t(std::upper_bound(first.begin(), first.end(), b) - first.begin()) - 1;
+    const std::size_t n = matchers[m]->size(), begin = (b - first[m]) * kMatchBlock;
+    const std::size_t end = std::min(n, begin + kMatchBlock);
+    for (std::size_t i = begin; i < end; ++i) factors[m][i] = matchers[m]->match(i, pose);
   });
 }
 
-LinearSystem6 Backend::linearize_features(const std::vector<FeatureFactor>& factors, const SweepPose& pose,
-                                          const FeatureCost& cost) {
-  const std::size_t n = factors.size(), chunks = (n + kReduceChunk - 1) / kReduceChunk;
+LinearSystem6 Backend::linearize_features(const std::vector<std::vector<FeatureFactor>>& factors,
+                                          const SweepPose& pose, const FeatureCost& cost) {
+  // Chunk c of all lists together: first[l] is the first chunk of list l.
+  std::vector<std::size_t> first(factors.size() + 1, 0);
+  for (std::size_t l = 0; l < factors.size(); ++l) {
+    first[l + 1] = first[l] + (factors[l].size() + kReduceChunk - 1) / kReduceChunk;
+  }
   thread_local std::vector<LinearSystem6> partial;  // the calling thread's, kept from call to call
   std::vector<LinearSystem6>& sums = partial;
-  sums.resize(chunks);
-  run_tasks(chunks, host_threads(), [&](std::size_t c) {
+  sums.resize(first.back());
+  run_tasks(first.back(), host_threads(), [&](std::size_t c) {
+    const std::size_t l = std::size_t(std::upper_bound(first.begin(), first.end(), c) - first.begin()) - 1;
+    const std::vector<FeatureFactor>& list = factors[l];
+    const std::size_t begin = (c - first[l]) * kReduceChunk, end = std::min(list.size(), begin + kReduceChunk);
     LinearSystem6 acc;
     clear(acc);
-    const std::size_t end = std::min(n, (c + 1) * kReduceChunk);
-    for (std::size_t i = c * kReduceChunk; i < end; ++i) accumulate_feature_factor(pose, factors[i], cost, acc);
+    for (std::size_t i = begin; i < end; ++i) accumulate_feature_factor(pose, list[i], cost, acc);
     sums[c] = acc;
   });
   LinearSystem6 total;
   clear(total);
-  for (const auto& s : sums) add_to(total, s);
+  for (std::size_t l = 0; l < factors.size(); ++l) {
+    LinearSystem6 list_total;
+    clear(list_total);
+    for (std::size_t c = first[l]; c < first[l + 1]; ++c) add_to(list_total, sums[c]);
+    add_to(total, list_total);
+  }
   return total;
 }
 

@@ -138,10 +138,13 @@ class Backend {
   virtual int host_threads() const { return 1; }
 
   // Feature-wise methods, on the host threads for every backend: the searches walk core's k-d trees and
-  // feature maps, which live on the host. factors[i] = matcher.match(i, pose) for every feature.
-  void match_features(const FeatureMatcher& matcher, const SweepPose& pose, std::vector<FeatureFactor>& factors);
-  // H, b and the error of the factors at `pose` (core/math/feature_factor.hpp).
-  LinearSystem6 linearize_features(const std::vector<FeatureFactor>& factors, const SweepPose& pose,
+  // feature maps, which live on the host. factors[m][i] = matchers[m]->match(i, pose) for every feature of
+  // every matcher (the edges' and the planes' in one parallel region).
+  void match_features(const std::vector<const FeatureMatcher*>& matchers, const SweepPose& pose,
+                      std::vector<std::vector<FeatureFactor>>& factors);
+  // H, b and the error of all the factors at `pose` (core/math/feature_factor.hpp), each list summed on its
+  // own and the lists' sums added in order.
+  LinearSystem6 linearize_features(const std::vector<std::vector<FeatureFactor>>& factors, const SweepPose& pose,
                                    const FeatureCost& cost);
 };
 

@@ -63,11 +63,9 @@ RegistrationResult align_features(Backend& backend, const std::vector<const Feat
   for (int iteration = 0; iteration < params.max_iterations; ++iteration) {
     const SweepPose pose = sweep_pose(T);
     if (iteration % reassociate == 0) {
+      backend.match_features(matchers, pose, factors);
       std::size_t found = 0;
-      for (std::size_t m = 0; m < matchers.size(); ++m) {
-        backend.match_features(*matchers[m], pose, factors[m]);
-        found += count_factors(factors[m]);
-      }
+      for (const auto& f : factors) found += count_factors(f);
       if (found < params.min_correspondences) {
         result.stop = std::to_string(found) + " correspondences (fewer than " +
                       std::to_string(params.min_correspondences) + ")";
@@ -76,8 +74,7 @@ RegistrationResult align_features(Backend& backend, const std::vector<const Feat
     }
     FeatureCost cost = params.cost;
     if (iteration < params.weights_from_iteration) cost.weighting = FeatureWeighting::kNone;
-    clear(system);
-    for (const auto& f : factors) add_to(system, backend.linearize_features(f, pose, cost));
+    system = backend.linearize_features(factors, pose, cost);
     if (!is_finite(system)) throw InputError("feature registration produced a non-finite system");
     if (system.inliers < 6) {
       result.stop = "fewer than 6 weighted correspondences";
