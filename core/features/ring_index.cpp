@@ -101,6 +101,11 @@ RingIndex::RingIndex(const FeatureCloud& cloud, int threads) {
     ring.scale_lo = 1.0 / (1.0 + ring.tan_lo * ring.tan_lo);
     ring.scale_hi = 1.0 / (1.0 + ring.tan_hi * ring.tan_hi);
   });
+  bands_in_order_ = true;
+  for (std::size_t r = 1; r < rings_.size(); ++r) {
+    bands_in_order_ = bands_in_order_ && rings_[r].tan_lo >= rings_[r - 1].tan_lo &&
+                      rings_[r].tan_hi >= rings_[r - 1].tan_hi;
+  }
 }
 
 const RingIndex::Ring* RingIndex::find(int ring) const {
@@ -117,24 +122,41 @@ bool RingIndex::nearest(const Probe& q, float max_squared_distance, uint32_t& in
       if (di < d || (di == d && i < k)) d = di, k = i;
     }
   } best{max_squared_distance};
-  // The ring whose band lies nearest first, for a small bound early; then every other ring within it.
   if (rings_.empty()) return false;
-  thread_local std::vector<double> bounds;  // a scan's rings: a few dozen
-  bounds.resize(rings_.size());
-  std::size_t first = 0;
-  double least = std::numeric_limits<double>::infinity();
-  for (std::size_t r = 0; r < rings_.size(); ++r) {
-    bounds[r] = band_bound(rings_[r], q);
-    if (bounds[r] < least) least = bounds[r], first = r;
-  }
-  // Outward from it by ring number, which mostly follows elevation: near bands first, while the best falls.
-  const auto visit = [&](std::size_t r) {
-    if (!(bounds[r] > double(best.d) * (1.0 + 1e-5))) walk(rings_[r], q, best);
-  };
-  walk(rings_[first], q, best);
-  for (std::size_t step = 1; step < rings_.size(); ++step) {
-    if (first >= step) visit(first - step);
-    if (first + step < rings_.size()) visit(first + step);
+  const auto beyond = [&](double bound) { return bound > double(best.d) * (1.0 + 1e-5); };
+  if (bands_in_order_) {
+    // The bands climb with the ring number, so their bounds fall to the rings about q's tangent and rise
+    // beyond: from the first ring whose band reaches up to q, each way until a band lies beyond the best.
+    const auto above = std::lower_bound(rings_.begin(), rings_.end(), q.tan,
+                                        [](const Ring& r, double t) { return r.tan_hi < t; });
+    const std::size_t split = std::size_t(above - rings_.begin());
+    for (std::size_t r = split; r < rings_.size(); ++r) {
+      if (beyond(band_bound(rings_[r], q))) break;
+      walk(rings_[r], q, best);
+    }
+    for (std::size_t r = split; r-- > 0;) {
+      if (beyond(band_bound(rings_[r], q))) break;
+      walk(rings_[r], q, best);
+    }
+  } else {
+    // The ring whose band lies nearest first, for a small bound early; then every other ring within it.
+    thread_local std::vector<double> bounds;  // a scan's rings: a few dozen
+    bounds.resize(rings_.size());
+    std::size_t first = 0;
+    double least = std::numeric_limits<double>::infinity();
+    for (std::size_t r = 0; r < rings_.size(); ++r) {
+      bounds[r] = band_bound(rings_[r], q);
+      if (bounds[r] < least) least = bounds[r], first = r;
+    }
+    // Outward from it by ring number: near bands first, while the best falls.
+    const auto visit = [&](std::size_t r) {
+      if (!beyond(bounds[r])) walk(rings_[r], q, best);
+    };
+    walk(rings_[first], q, best);
+    for (std::size_t step = 1; step < rings_.size(); ++step) {
+      if (first >= step) visit(first - step);
+      if (first + step < rings_.size()) visit(first + step);
+    }
   }
   if (best.k == std::numeric_limits<uint32_t>::max()) return false;
   index = best.k;

@@ -91,6 +91,8 @@ class RingIndex {
   std::vector<uint32_t> buckets_;
   std::vector<Run> runs_;
   std::vector<uint32_t> run_of_;  // each point's run
+  // Whether both edges of the bands rise with the ring number (a sensor's rings by elevation).
+  bool bands_in_order_ = false;
 };
 
 // The points of a ring from q's azimuth, both ways round, each way until a point's half-plane bound passes

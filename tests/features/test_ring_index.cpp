@@ -38,10 +38,14 @@ Found brute_force(const FeatureCloud& c, Vec3f q, float gate, const Use& use) {
 }
 
 // `rings` cones of points at ranges that jump (walls and gaps), ring by ring or shuffled, with every tenth
-// point a copy of an earlier one on its ring (exact ties).
-FeatureCloud scan_like(int rings, int per_ring, bool shuffled, unsigned seed) {
+// point a copy of an earlier one on its ring (exact ties). Cone r is numbered (r * label_step) % rings (a
+// step coprime to `rings` numbers them out of elevation order, as some drivers' laser ids are); its points
+// scatter by up to `elevation_jitter` rad (a quarter of the spacing or more: neighbouring bands overlap).
+FeatureCloud scan_like(int rings, int per_ring, bool shuffled, unsigned seed, int label_step = 1,
+                       float elevation_jitter = 0.003f) {
   std::mt19937 rng(seed);
-  std::uniform_real_distribution<float> range(2.0f, 40.0f), jitter(-0.003f, 0.003f);
+  std::uniform_real_distribution<float> range(2.0f, 40.0f), jitter(-0.003f, 0.003f),
+      elevation_scatter(-elevation_jitter, elevation_jitter);
   FeatureCloud c;
   for (int r = 0; r < rings; ++r) {
     const float elevation = (-25.0f + 1.33f * float(r)) * float(M_PI) / 180.0f;
@@ -49,11 +53,11 @@ FeatureCloud scan_like(int rings, int per_ring, bool shuffled, unsigned seed) {
     for (int i = 0; i < per_ring; ++i) {
       if (i % 37 == 0) rho = range(rng);
       const float a = 2.0f * float(M_PI) * float(i) / float(per_ring) + jitter(rng);
-      const float e = elevation + jitter(rng);
+      const float e = elevation + elevation_scatter(rng);
       Vec3f p{rho * std::cos(e) * std::cos(a), rho * std::cos(e) * std::sin(a), rho * std::sin(e)};
       if (i % 10 == 9) p = c.points[c.size() - 5];
       c.points.push_back(p);
-      c.ring.push_back(float(r) + float(i) / float(per_ring));
+      c.ring.push_back(float(r * label_step % rings) + float(i) / float(per_ring));
       c.s.push_back(0.0f);
     }
   }
@@ -132,6 +136,17 @@ TEST(RingIndex, NearestOnScanLikeRingsIsTheBruteForceOne) {
 
 TEST(RingIndex, RingsOutOfOrderGiveTheSameAnswers) {
   expect_brute_force_answers(scan_like(8, 400, true, 2), 8);
+}
+
+// The search that climbs from q's band stops at the first band beyond its best; rings numbered out of
+// elevation order take the search that bounds every band.
+TEST(RingIndex, RingsNumberedOutOfElevationOrderGiveTheSameAnswers) {
+  expect_brute_force_answers(scan_like(12, 600, false, 5, 5), 12);
+}
+
+TEST(RingIndex, OverlappingBandsGiveTheSameAnswers) {
+  expect_brute_force_answers(scan_like(12, 600, false, 6, 1, 0.015f), 12);
+  expect_brute_force_answers(scan_like(12, 600, true, 7, 1, 0.04f), 12);
 }
 
 TEST(RingIndex, PointsOnTheAxisAndAtTheOriginAreFound) {
