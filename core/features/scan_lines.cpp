@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
+#include "core/features/ring_of_tangent.hpp"
 #include "core/parallel/host_tasks.hpp"
 #include "core/types/error.hpp"
 
@@ -21,8 +23,15 @@ bool in_range(const Vec3f& p, const ScanLineParams& params) {
   return r >= params.min_range && r <= params.max_range;
 }
 
-float elevation_deg(const Vec3f& p) {
-  return float(std::atan(p.z / std::sqrt(p.x * p.x + p.y * p.y)) * 180.0 / kPi);
+// A.1's elevation tangent, as the originals divide before their atan.
+float tangent(const Vec3f& p) { return p.z / std::sqrt(p.x * p.x + p.y * p.y); }
+
+// The fan's ring lookup, kept by each thread from scan to scan (its thresholds take ~5k arctangents).
+const RingOfTangent& ring_lookup(const ScanLineParams& params) {
+  thread_local std::unique_ptr<RingOfTangent> lookup;
+  if (!lookup || !lookup->built_for(params.ring_formula, params.fan))
+    lookup = std::make_unique<RingOfTangent>(params.ring_formula, params.fan);
+  return *lookup;
 }
 
 void check_params(const ScanLineParams& params) {
@@ -163,6 +172,7 @@ ScanLines make_scan_lines(const PointCloud& scan, const ScanLineParams& params, 
     throw InputError("scan: no point left after the range filter (" + std::to_string(n) + " points in)");
   std::size_t last = n - 1;
   while (!valid(last)) --last;
+  const RingOfTangent* ring_of_tangent = ring_field ? nullptr : &ring_lookup(params);
   const bool azimuth = !time_field && params.time_rule == TimeRule::kAzimuth;
   const bool full_turn = !time_field && params.time_rule == TimeRule::kFullTurn;
   const AzimuthClock clock(scan.points[first], scan.points[last]);
@@ -190,8 +200,7 @@ ScanLines make_scan_lines(const PointCloud& scan, const ScanLineParams& params, 
     for (std::size_t i = b.begin; i < b.end; ++i) {
       const Vec3f& p = scan.points[i];
       if (!valid(i)) continue;
-      const int r = ring_field ? int(scan.ring[i])
-                               : ring_for_elevation(elevation_deg(p), params.ring_formula, params.fan);
+      const int r = ring_field ? int(scan.ring[i]) : (*ring_of_tangent)(tangent(p));
       if (r < 0) continue;
       ring_of[i] = uint16_t(r);
       ++size[r];
