@@ -165,6 +165,7 @@ ScanLines make_scan_lines(const PointCloud& scan, const ScanLineParams& params, 
 
   // First and last points that pass A.3: the azimuth clock's start and end orientations.
   const std::size_t n = scan.size();
+  if (n > std::size_t(UINT32_MAX)) throw InputError("scan: " + std::to_string(n) + " points (at most 2^32 - 1)");
   auto valid = [&](std::size_t i) { return finite(scan.points[i]) && in_range(scan.points[i], params); };
   std::size_t first = 0;
   while (first < n && !valid(first)) ++first;
@@ -234,14 +235,20 @@ ScanLines make_scan_lines(const PointCloud& scan, const ScanLineParams& params, 
   lines.s.resize(kept);
   run_tasks(blocks, threads, [&](std::size_t k) {
     const Block b = block_of(k);
-    std::size_t* at = offset.data() + k * std::size_t(rings);
+    // The task's write positions in its thread's own array, not in `offset`, whose blocks lie side by side
+    // (0.2 ms of the real HDL-32E scan's 1.05 ms on 2 threads); 32 bits, as n < 2^32 was checked.
+    thread_local std::vector<uint32_t> at;
+    at.assign(offset.begin() + std::ptrdiff_t(k) * rings, offset.begin() + std::ptrdiff_t(k + 1) * rings);
+    Vec3f* const points = lines.points.data();
+    uint16_t* const ring = lines.ring.data();
+    float* const s = lines.s.data();
     for (std::size_t i = b.begin; i < b.end; ++i) {
       const uint16_t r = ring_of[i];
       if (r == kNoRing) continue;
       const std::size_t j = at[r]++;
-      lines.points[j] = scan.points[i];
-      lines.ring[j] = r;
-      lines.s[j] = time_field ? field_time(scan.time[i], params.scan_period)
+      points[j] = scan.points[i];
+      ring[j] = r;
+      s[j] = time_field ? field_time(scan.time[i], params.scan_period)
                    : azimuth  ? clock(orientation[i], turn != kNoTurn && i > turn)
                    : full_turn ? turn_clock(scan.points[i])
                               : 1.0f;
