@@ -37,6 +37,7 @@ struct VoxelRange {
   tsl::robin_map<uint64_t, uint32_t, VoxelKeyHash> slot_of;
   std::vector<std::pair<uint64_t, uint32_t>> slots;  // (key, slot) in order of first appearance
   std::vector<uint32_t> rank;                        // per slot: the voxel's index in the grouping
+  std::vector<std::pair<uint64_t, uint32_t>> sort_scratch;
 };
 
 // What downsampling and voxel maps compute per point and per voxel on their way to the result.
