@@ -1,7 +1,8 @@
 #include "cpu/group_by_voxel.hpp"
 
 #include <algorithm>
-#include <array>
+
+#include "core/math/radix_sort.hpp"
 
 namespace canyon::cpu {
 namespace {
@@ -31,34 +32,6 @@ void cut_key_ranges(const std::vector<uint64_t>& keys, std::size_t count, VoxelS
   }
 }
 
-// Sorts (key, slot) pairs of distinct keys by key: an LSD radix sort over the key's bytes, skipping every
-// byte all keys share (a voxel key's three 21-bit fields leave most of them alike). The result is std::sort's,
-// at a fraction of its cost for the ten thousand voxels of a scan.
-void sort_by_key(std::vector<std::pair<uint64_t, uint32_t>>& pairs, std::vector<std::pair<uint64_t, uint32_t>>& scratch) {
-  const std::size_t n = pairs.size();
-  if (n < 64) {
-    std::sort(pairs.begin(), pairs.end());
-    return;
-  }
-  std::array<uint32_t, 8 * 256> count{};
-  for (const auto& p : pairs) {
-    for (int b = 0; b < 8; ++b) ++count[std::size_t(b) * 256 + ((p.first >> (8 * b)) & 0xff)];
-  }
-  scratch.resize(n);
-  for (int b = 0; b < 8; ++b) {
-    uint32_t* c = count.data() + std::size_t(b) * 256;
-    if (std::any_of(c, c + 256, [&](uint32_t v) { return v == n; })) continue;
-    uint32_t sum = 0;
-    for (int v = 0; v < 256; ++v) {
-      const uint32_t here = c[v];
-      c[v] = sum;
-      sum += here;
-    }
-    for (const auto& p : pairs) scratch[c[(p.first >> (8 * b)) & 0xff]++] = p;
-    pairs.swap(scratch);
-  }
-}
-
 // One range's voxels, in order of first appearance, and each of its points' slot.
 void hash_range(const std::vector<uint64_t>& keys, VoxelRange& range, std::vector<uint32_t>& voxel_of) {
   range.slot_of.clear();
@@ -70,7 +43,8 @@ void hash_range(const std::vector<uint64_t>& keys, VoxelRange& range, std::vecto
     if (inserted) range.slots.emplace_back(key, uint32_t(range.slots.size()));
     voxel_of[i] = it->second;
   }
-  sort_by_key(range.slots, range.sort_scratch);
+  // Keys are distinct: the radix sort's order is std::sort's.
+  radix_sort(range.slots, range.sort_scratch, [](const std::pair<uint64_t, uint32_t>& e) { return e.first; });
 }
 
 }  // namespace

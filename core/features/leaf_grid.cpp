@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 
+#include "core/math/radix_sort.hpp"
 #include "core/math/voxel_key.hpp"
 #include "core/types/error.hpp"
 
@@ -84,7 +85,7 @@ void LeafGrid::emit(FeatureCloud& out) {
                            ((key >> kCellBits & mask) - lo_[1]) << bits[0] | ((key & mask) - lo_[0]);
       sorted_[k] = rel << run_bits | order_[k].second;
     }
-    std::sort(sorted_.begin(), sorted_.end());
+    radix_sort(sorted_, scratch_, [](uint64_t k) { return k; });  // distinct keys: std::sort's order
   } else {
     std::sort(order_.begin(), order_.end());
     for (std::size_t k = 0; k < order_.size(); ++k) sorted_[k] = order_[k].second;

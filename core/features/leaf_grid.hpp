@@ -2,7 +2,7 @@
 // B.4's less-flat downsampling for every extractor: PCL's VoxelGrid over one ring's points. Leaves are the
 // global cells floor(p / leaf), emitted in VoxelGrid's order (z, then y, then x), each the centroid of its
 // points, rings and times. Consecutive points of a ring mostly share a leaf, so runs are summed first and
-// then merged per leaf: sorted by (leaf, run) as one integer, the leaf relative to the ring's lowest one (a
+// then merged per leaf: radix-sorted by (leaf, run) as one integer, the leaf relative to the ring's lowest one (a
 // ring spans a few hundred leaves a side, so the two fit in 64 bits; a pair sort where they do not). The
 // buffers are kept from ring to ring.
 #include <cstdint>
@@ -36,6 +36,7 @@ class LeafGrid {
   std::vector<std::pair<uint64_t, uint32_t>> order_;  // (packed leaf, run): runs in input order within a leaf
   uint64_t lo_[3] = {}, hi_[3] = {};  // the ring's lowest and highest leaf index per axis (x, y, z)
   std::vector<uint64_t> sorted_;      // order_ as one integer each, sorted (see emit)
+  std::vector<uint64_t> scratch_;     // the radix sort's
 };
 
 }  // namespace canyon::features

@@ -5,35 +5,11 @@
 #include <limits>
 #include <string>
 
+#include "core/math/radix_sort.hpp"
 #include "core/parallel/host_tasks.hpp"
 #include "core/types/error.hpp"
 
 namespace canyon::features {
-namespace {
-
-// Sorts keys (azimuth bits << 32 | index) that arrive in index order by their high 32 bits, stably: an LSD
-// radix sort of four byte passes (a pass whose byte every key shares is skipped), so ties stay in index
-// order and the result is std::sort's. A ring holds a few hundred points: several times cheaper than it.
-void sort_by_azimuth(std::vector<uint64_t>& keys) {
-  thread_local std::vector<uint64_t> scratch;
-  scratch.resize(keys.size());
-  std::size_t count[4][256] = {};
-  for (const uint64_t k : keys) {
-    for (int b = 0; b < 4; ++b) ++count[b][(k >> (32 + 8 * b)) & 0xff];
-  }
-  for (int b = 0; b < 4; ++b) {
-    const std::size_t* c = count[b];
-    if (std::any_of(c, c + 256, [&](std::size_t v) { return v == keys.size(); })) continue;
-    std::size_t at[256];
-    std::size_t sum = 0;
-    for (int v = 0; v < 256; ++v) at[v] = sum, sum += c[v];
-    for (const uint64_t k : keys) scratch[at[(k >> (32 + 8 * b)) & 0xff]++] = k;
-    keys.swap(scratch);
-  }
-}
-
-}  // namespace
-
 double RingIndex::tangent(Vec3f p) {
   const double xy = std::sqrt(double(p.x) * p.x + double(p.y) * p.y);
   if (xy > 0.0) return double(p.z) / xy;
@@ -95,7 +71,9 @@ RingIndex::RingIndex(const FeatureCloud& cloud, int threads) {
       std::memcpy(&bits, &key, sizeof bits);
       order.push_back(uint64_t(bits) << 32 | index_[i]);
     }
-    sort_by_azimuth(order);
+    // By the azimuth bits, stably: the points arrive in index order, so ties stay in it.
+    thread_local std::vector<uint64_t> scratch;
+    radix_sort(order, scratch, [](uint64_t k) { return k >> 32; });
     constexpr double kInf = std::numeric_limits<double>::infinity();
     ring.tan_lo = kInf;
     ring.tan_hi = -kInf;
