@@ -30,17 +30,18 @@ void LeafGrid::begin(float leaf, const char* what) {
   order_.clear();
 }
 
-// A leaf index floor(v) offset into [0, 2^21), so that packed keys order like the signed indices.
-uint64_t LeafGrid::cell(float v) const {
-  const int64_t k = int64_t(floor_to_int(v)) + (1 << (kCellBits - 1));
-  if (!(k >= 0 && k < (1 << kCellBits)))
-    throw InputError("less-flat leaf " + std::to_string(leaf_) + " m is too small for " + what_ +
-                     ": a point lies more than 2^20 leaves from the origin");
-  return uint64_t(k);
+void LeafGrid::too_far() const {
+  throw InputError("less-flat leaf " + std::to_string(leaf_) + " m is too small for " + what_ +
+                   ": a point lies more than 2^20 leaves from the origin");
 }
 
 void LeafGrid::add(const Vec3f& q, float ring, float s) {
-  const uint64_t c[3] = {cell(q.x * inv_), cell(q.y * inv_), cell(q.z * inv_)};
+  // Leaf indices floor(v) offset into [0, 2^21), so that packed keys order like the signed indices.
+  const int64_t offset = 1 << (kCellBits - 1), limit = 1 << kCellBits;
+  const int64_t kx = floor_to_int(q.x * inv_) + offset, ky = floor_to_int(q.y * inv_) + offset,
+                kz = floor_to_int(q.z * inv_) + offset;
+  if (!(kx >= 0 && kx < limit && ky >= 0 && ky < limit && kz >= 0 && kz < limit)) too_far();
+  const uint64_t c[3] = {uint64_t(kx), uint64_t(ky), uint64_t(kz)};
   const uint64_t key = c[2] << (2 * kCellBits) | c[1] << kCellBits | c[0];
   if (runs_.empty() || order_.back().first != key) {
     if (runs_.empty()) std::copy(c, c + 3, lo_), std::copy(c, c + 3, hi_);

@@ -26,7 +26,7 @@ class LeafGrid {
     double x = 0, y = 0, z = 0, ring = 0, s = 0;
     std::size_t n = 0;
   };
-  uint64_t cell(float v) const;
+  [[noreturn]] [[gnu::cold]] [[gnu::noinline]] void too_far() const;  // the InputError of add()
   // Appends the centroid of the runs [first, last) of sorted_ (one leaf's).
   void emit_leaf(const uint64_t* first, const uint64_t* last, uint64_t run_mask, FeatureCloud& out) const;
 
