@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "core/features/leaf_grid.hpp"
+#include "core/math/radix_sort.hpp"
 #include "core/parallel/host_tasks.hpp"
 #include "core/types/error.hpp"
 
@@ -66,6 +67,11 @@ inline float key_curvature(uint64_t key) {
 
 
 enum Label : uint8_t { kNone = 0, kEdge = 1, kFlat = 2 };
+
+// Candidates ranked by one pass before a region falls back to a heap: above the originals' quotas (20 less-sharp
+// edges, 4 flats a region) with room for the points their suppression blocks.
+constexpr std::size_t kEdgeLead = 32;
+constexpr std::size_t kFlatLead = 8;
 
 // Works ring by ring on ring-relative indices; its buffers are sized by the longest ring and reused.
 void reserve(FeatureCloud& cloud, std::size_t n) {
@@ -153,10 +159,51 @@ class Extractor {
     }
   }
 
-  void sort_candidates(std::size_t lo, std::size_t hi) {  // the points [lo, hi), by key
+  // Calls take(i) for the points of [lo, hi) that are `eligible`, in the order `first` gives their keys (best
+  // first), until take returns false or they run out (none when quota is 0). The first Lead come from a bounded
+  // insertion, one pass; only a visit that gets past them heaps the rest, which a region's quota seldom needs.
+  template <std::size_t Lead, typename Eligible, typename First, typename Take>
+  void in_order(std::size_t lo, std::size_t hi, Eligible eligible, First first, Take take, std::size_t quota) {
+    if (quota == 0) return;
+    uint64_t lead[Lead];
+    std::size_t m = 0;
+    bool more = false;  // an eligible point ranks after the lead
+    for (std::size_t i = lo; i < hi; ++i) {
+      if (!eligible(i)) continue;
+      const uint64_t key = curvature_key(curv_[i], uint32_t(i));
+      if (m == Lead) {
+        more = true;
+        if (!first(key, lead[Lead - 1])) continue;
+        --m;
+      }
+      std::size_t at = m++;
+      for (; at > 0 && first(key, lead[at - 1]); --at) lead[at] = lead[at - 1];
+      lead[at] = key;
+    }
+    for (std::size_t k = 0; k < m; ++k) {
+      if (!take(key_index(lead[k]))) return;
+    }
+    if (!more) return;
+    cand_.clear();
+    for (std::size_t i = lo; i < hi; ++i) {
+      if (!eligible(i)) continue;
+      const uint64_t key = curvature_key(curv_[i], uint32_t(i));
+      if (first(lead[Lead - 1], key)) cand_.push_back(key);
+    }
+    const auto after = [&](uint64_t a, uint64_t b) { return first(b, a); };  // heap top: the first in order
+    std::make_heap(cand_.begin(), cand_.end(), after);
+    while (!cand_.empty()) {
+      std::pop_heap(cand_.begin(), cand_.end(), after);
+      const uint32_t i = key_index(cand_.back());
+      cand_.pop_back();
+      if (!take(i)) return;
+    }
+  }
+
+  void sort_candidates(std::size_t lo, std::size_t hi) {  // the points [lo, hi), by key (distinct keys)
     cand_.clear();
     for (std::size_t i = lo; i < hi; ++i) cand_.push_back(curvature_key(curv_[i], uint32_t(i)));
-    std::sort(cand_.begin(), cand_.end());
+    radix_sort(cand_, scratch_, [](uint64_t k) { return k; });
   }
 
   void loam_ring(std::size_t n, std::size_t S, std::size_t E) {
@@ -177,40 +224,35 @@ class Extractor {
       }
       if (ep1 <= sp) continue;
 
-      // Edges from the largest curvature down: a max-heap of the candidates above the threshold. Flats from
-      // the smallest up: a min-heap of those below. Each is popped until its quota is met; keys are unique, so
-      // both visit the points in the order of a full sort of the region at the cost of the few points taken.
-      // A point blocked when a heap is built stays blocked, so it can be left out.
-      cand_.clear();
-      for (std::size_t i = sp; i < ep1; ++i)
-        if (!blocked(i) && curv_[i] > p_.threshold) cand_.push_back(curvature_key(curv_[i], uint32_t(i)));
-      std::make_heap(cand_.begin(), cand_.end());
-      for (std::size_t edges = 0; edges < std::size_t(p_.less_sharp) && !cand_.empty();) {
-        std::pop_heap(cand_.begin(), cand_.end());
-        const uint32_t i = key_index(cand_.back());
-        cand_.pop_back();
-        if (blocked(i)) continue;
-        ++edges;
-        label_[i] = kEdge;
-        if (edges <= std::size_t(p_.sharp)) push(out_.sharp, i);
-        push(out_.less_sharp, i);
-        suppress(i);
-      }
-      cand_.clear();
-      for (std::size_t i = sp; i < ep1; ++i)
-        if (!blocked(i) && curv_[i] < p_.threshold) cand_.push_back(curvature_key(curv_[i], uint32_t(i)));
-      std::make_heap(cand_.begin(), cand_.end(), std::greater<>());
-      for (int flats = 0; flats < p_.flat && !cand_.empty();) {
-        std::pop_heap(cand_.begin(), cand_.end(), std::greater<>());
-        const uint32_t i = key_index(cand_.back());
-        cand_.pop_back();
-        if (blocked(i)) continue;
-        ++flats;
-        label_[i] = kFlat;
-        push(out_.flat, i);
-        if (p_.flat_break_before_mask && flats >= p_.flat) break;  // A-LOAM: the last flat masks nothing
-        suppress(i);
-      }
+      // Edges from the largest curvature down, flats from the smallest up, each taken until its quota is met;
+      // keys are unique, so both visit the points in the order of a full sort of the region. A point blocked
+      // before the visit starts stays blocked, so it is left out.
+      std::size_t edges = 0;
+      in_order<kEdgeLead>(
+          sp, ep1, [&](std::size_t i) { return !blocked(i) && curv_[i] > p_.threshold; }, std::greater<>(),
+          [&](uint32_t i) {
+            if (blocked(i)) return true;
+            ++edges;
+            label_[i] = kEdge;
+            if (edges <= std::size_t(p_.sharp)) push(out_.sharp, i);
+            push(out_.less_sharp, i);
+            suppress(i);
+            return edges < std::size_t(p_.less_sharp);
+          },
+          std::size_t(p_.less_sharp));
+      int flats = 0;
+      in_order<kFlatLead>(
+          sp, ep1, [&](std::size_t i) { return !blocked(i) && curv_[i] < p_.threshold; }, std::less<>(),
+          [&](uint32_t i) {
+            if (blocked(i)) return true;
+            ++flats;
+            label_[i] = kFlat;
+            push(out_.flat, i);
+            if (p_.flat_break_before_mask && flats >= p_.flat) return false;  // A-LOAM: the last flat masks nothing
+            suppress(i);
+            return flats < p_.flat;
+          },
+          std::size_t(p_.flat));
       for (std::size_t i = sp; i < ep1; ++i)
         if (label_[i] != kEdge) less_flat_.push_back(uint32_t(i));
     }
@@ -276,7 +318,7 @@ class Extractor {
   const Vec3f* q_ = nullptr;  // the ring's points
   std::vector<float> curv_;
   std::vector<uint8_t> rejected_, picked_, label_;
-  std::vector<uint64_t> cand_;
+  std::vector<uint64_t> cand_, scratch_;
   std::vector<uint32_t> less_flat_;
   LeafGrid grid_;
 };

@@ -216,6 +216,62 @@ TEST(Extraction, QuotasPerRegionAndNeighbourSuppression) {
   for (auto it = picks.begin(); std::next(it) != picks.end(); ++it) EXPECT_GT(*std::next(it) - *it, 5u) << *it;
 }
 
+// B.2's selection written out plainly for one region over the whole usable span [5, n-6]: every eligible point
+// sorted by (curvature, index), edges taken from the top and flats from the bottom, each pick suppressing its
+// neighbours. The extractor must pick the same points in the same order, also where its quotas reach past the
+// candidates it ranks in one pass and it continues from a heap (large quotas, a rough ring full of edges).
+void expect_the_plain_selection(const std::vector<Vec3f>& ring, int less_sharp, int flat) {
+  const ScanLines lines = lines_of({ring});
+  ExtractionParams p = no_rejection();
+  p.regions = 1;
+  p.sharp = 2;
+  p.less_sharp = less_sharp;
+  p.flat = flat;
+  const std::size_t n = ring.size(), S = 5, E = n - 6;
+  std::vector<float> c(n, 0.0f);
+  for (std::size_t i = S; i <= E; ++i) c[i] = curvature(ring, i);
+  std::vector<uint8_t> picked(n, 0);
+  auto suppress = [&](std::size_t i) {
+    picked[i] = 1;
+    for (std::size_t l = 1; l <= std::size_t(p.suppression_span) && i + l < n; ++l) {
+      if (squared_norm(ring[i + l] - ring[i + l - 1]) > p.suppression_gap_sq) break;
+      picked[i + l] = 1;
+    }
+    for (std::size_t l = 1; l <= std::size_t(p.suppression_span) && i >= l; ++l) {
+      if (squared_norm(ring[i - l] - ring[i - l + 1]) > p.suppression_gap_sq) break;
+      picked[i - l] = 1;
+    }
+  };
+  std::vector<std::pair<float, std::size_t>> order;
+  for (std::size_t i = S; i < E; ++i) order.push_back({c[i], i});  // the region [sp, ep) of one region
+  std::sort(order.begin(), order.end());
+  std::vector<std::size_t> edges, flats;
+  for (auto it = order.rbegin(); it != order.rend() && int(edges.size()) < less_sharp; ++it) {
+    if (picked[it->second] || !(it->first > p.threshold)) continue;
+    edges.push_back(it->second);
+    suppress(it->second);
+  }
+  for (auto it = order.begin(); it != order.end() && int(flats.size()) < flat; ++it) {
+    if (picked[it->second] || !(it->first < p.threshold)) continue;
+    flats.push_back(it->second);
+    suppress(it->second);
+  }
+  const FeatureSet f = extract_features(lines, p);
+  auto in_order = [&](const FeatureCloud& cloud) {
+    std::vector<std::size_t> out;
+    for (const Vec3f& q : cloud.points) out.push_back(*indices(lines, FeatureCloud{{q}, {0.0f}, {0.0f}}).begin());
+    return out;
+  };
+  EXPECT_EQ(in_order(f.less_sharp), edges);
+  EXPECT_EQ(in_order(f.flat), flats);
+  EXPECT_GT(edges.size(), 32u) << "the edges never got past the one-pass ranking";
+}
+
+TEST(Extraction, SelectionEqualsAFullSortOfTheRegion) {
+  expect_the_plain_selection(rough_circle(1800), 200, 100);
+  expect_the_plain_selection(rough_circle(1200), 60, 4);
+}
+
 TEST(Extraction, SuppressionWalkStopsAtTheFirstLongGap) {
   // A straight line with a step between points 19 and 20: 19 and 20 have the largest curvature (25 J^2).
   auto stepped = [](float jump) {
