@@ -103,6 +103,12 @@ RingIndex::RingIndex(const FeatureCloud& cloud, int threads) {
     ring.scale_lo = 1.0 / (1.0 + ring.tan_lo * ring.tan_lo);
     ring.scale_hi = 1.0 / (1.0 + ring.tan_hi * ring.tan_hi);
   });
+  // Ring numbers to their rings by a table where the numbers span a few thousand (a sensor's: dozens).
+  if (!rings_.empty() && int64_t(rings_.back().ring) - rings_.front().ring < kMaxRingTable) {
+    ring_base_ = rings_.front().ring;
+    ring_slot_.assign(std::size_t(rings_.back().ring - ring_base_ + 1), -1);
+    for (std::size_t r = 0; r < rings_.size(); ++r) ring_slot_[std::size_t(rings_[r].ring - ring_base_)] = int32_t(r);
+  }
   bands_in_order_ = true;
   for (std::size_t r = 1; r < rings_.size(); ++r) {
     bands_in_order_ = bands_in_order_ && rings_[r].tan_lo >= rings_[r - 1].tan_lo &&
@@ -111,6 +117,11 @@ RingIndex::RingIndex(const FeatureCloud& cloud, int threads) {
 }
 
 const RingIndex::Ring* RingIndex::find(int ring) const {
+  if (!ring_slot_.empty()) {
+    const int64_t at = int64_t(ring) - ring_base_;
+    if (at < 0 || at >= int64_t(ring_slot_.size()) || ring_slot_[std::size_t(at)] < 0) return nullptr;
+    return &rings_[std::size_t(ring_slot_[std::size_t(at)])];
+  }
   const auto it = std::lower_bound(rings_.begin(), rings_.end(), ring, [](const Ring& r, int v) { return r.ring < v; });
   return it != rings_.end() && it->ring == ring ? &*it : nullptr;
 }

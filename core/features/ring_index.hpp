@@ -73,7 +73,10 @@ class RingIndex {
     const std::size_t b = std::min(std::size_t(key * (kBuckets / 4.0f)), kBuckets - 1);
     const uint32_t* table = buckets_.data() + r.buckets;
     const float* first = azimuth_.data() + r.begin;
-    return std::size_t(std::lower_bound(first + table[b], first + table[b + 1], key) - first);
+    // A bucket holds a few points: a scan beats a binary search's unpredictable branches.
+    std::size_t k = table[b];
+    while (k < table[b + 1] && first[k] < key) ++k;
+    return k;
   }
   // Each ring's keys are cut into buckets of equal width, their first positions kept: a search starts
   // from a few points rather than a binary search over the ring.
@@ -93,6 +96,11 @@ class RingIndex {
   std::vector<uint32_t> run_of_;  // each point's run
   // Whether both edges of the bands rise with the ring number (a sensor's rings by elevation).
   bool bands_in_order_ = false;
+  // ring_slot_[number - ring_base_]: the ring's place in rings_ (-1: none); empty when the numbers span
+  // kMaxRingTable or more, and find() searches rings_ instead.
+  static constexpr int64_t kMaxRingTable = 4096;
+  int ring_base_ = 0;
+  std::vector<int32_t> ring_slot_;
 };
 
 // The points of a ring from q's azimuth, both ways round, each way until a point's half-plane bound passes
@@ -115,25 +123,29 @@ void RingIndex::walk(const Ring& r, const Probe& probe, Visitor& visitor) const 
     return cross * cross > limit * (px * px + py * py);
   };
   const std::size_t start = first_at_or_after(r, probe.key);
-  std::size_t ups = 0, downs = 0;  // points taken each way: up from start, down from start - 1 (mod n)
+  // Positions up from start and down from start - 1, each wrapping round the ring (no modulo: a division a
+  // step was a third of a search).
+  const std::size_t first = r.begin, last = r.end - 1;
+  std::size_t up = first + (start == n ? 0 : start), down = start == 0 ? last : first + start - 1;
+  std::size_t taken = 0;
   bool going_up = true, going_down = true;
-  while (ups + downs < n && (going_up || going_down)) {
+  while (taken < n && (going_up || going_down)) {
     if (going_up) {
-      const std::size_t k = r.begin + (start + ups) % n;
-      if (beyond(k)) {
+      if (beyond(up)) {
         going_up = false;
       } else {
-        visitor.offer(index_[k], squared_distance(points_[k], q));
-        ++ups;
+        visitor.offer(index_[up], squared_distance(points_[up], q));
+        up = up == last ? first : up + 1;
+        ++taken;
       }
     }
-    if (going_down && ups + downs < n) {
-      const std::size_t k = r.begin + (start + n - 1 - downs) % n;
-      if (beyond(k)) {
+    if (going_down && taken < n) {
+      if (beyond(down)) {
         going_down = false;
       } else {
-        visitor.offer(index_[k], squared_distance(points_[k], q));
-        ++downs;
+        visitor.offer(index_[down], squared_distance(points_[down], q));
+        down = down == first ? last : down - 1;
+        ++taken;
       }
     }
   }

@@ -144,6 +144,29 @@ TEST(RingIndex, RingsNumberedOutOfElevationOrderGiveTheSameAnswers) {
   expect_brute_force_answers(scan_like(12, 600, false, 5, 5), 12);
 }
 
+// Ring numbers thousands apart: found by a search over the rings, not the table of numbers.
+TEST(RingIndex, RingNumbersFarApartGiveTheSameAnswers) {
+  FeatureCloud c = scan_like(6, 500, false, 8);
+  for (float& r : c.ring) r = std::floor(r) * 1500.0f + (r - std::floor(r));
+  const RingIndex index(c, 2);
+  for (const Vec3f& q : queries_near(c, 9)) {
+    const Found want = brute_force(c, q, 1.0f, [](std::size_t) { return true; });
+    uint32_t k = kNone;
+    float d = -1.0f;
+    ASSERT_EQ(index.nearest(RingIndex::probe(q), 1.0f, k, d), want.index != kNone);
+    if (want.index == kNone) continue;
+    EXPECT_EQ(k, want.index);
+    const int ring = int(c.ring[want.index]);
+    const Found on_ring = brute_force(c, q, 1.0f, [&](std::size_t i) { return int(c.ring[i]) == ring; });
+    OnRing v{{kNone, 1.0f}};
+    index.search(ring, RingIndex::probe(q), v);
+    EXPECT_EQ(v.best.index, on_ring.index);
+    OnRing none{{kNone, 1.0f}};
+    index.search(ring + 1, RingIndex::probe(q), none);
+    EXPECT_EQ(none.best.index, kNone);
+  }
+}
+
 TEST(RingIndex, OverlappingBandsGiveTheSameAnswers) {
   expect_brute_force_answers(scan_like(12, 600, false, 6, 1, 0.015f), 12);
   expect_brute_force_answers(scan_like(12, 600, true, 7, 1, 0.04f), 12);
