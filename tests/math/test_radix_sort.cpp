@@ -1,5 +1,5 @@
 // The radix sort against std::stable_sort: keys that differ in a few bytes (voxel-like), in all eight, ties
-// (stability), sorted and reversed input, and the sizes 0, 1 and 2.
+// (stability), sorted and reversed input, and small sizes on both sides of the insertion sort's limit.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -44,6 +44,12 @@ TEST(RadixSort, EqualsStableSort) {
 }
 
 TEST(RadixSort, TinyInputs) {
+  std::mt19937_64 rng(5);
+  for (std::size_t n : {3, 17, 48, 49, 64}) {  // insertion up to 48, counting above
+    std::vector<uint64_t> keys;
+    for (std::size_t i = 0; i < n; ++i) keys.push_back(rng() % 5 << 40 | rng() % 3);
+    expect_stable_sort_order(keys);
+  }
   expect_stable_sort_order({});
   expect_stable_sort_order({5});
   expect_stable_sort_order({~uint64_t(0), 0});
