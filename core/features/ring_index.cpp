@@ -60,11 +60,14 @@ RingIndex::RingIndex(const FeatureCloud& cloud, int threads) {
   azimuth_.resize(n);
   buckets_.resize(rings_.size() * (kBuckets + 1));
   run_tasks(rings_.size(), threads, [&](std::size_t r) {
+    // The ring's fields are read and written once: neighbouring rings share cache lines, and a loop that kept
+    // them in rings_ made every point wait for the other core (building on 2 threads took longer than on 1).
     Ring& ring = rings_[r];
+    const uint32_t begin = ring.begin, end = ring.end, size = end - begin;
     // (azimuth key, index) as one integer: the key is a non-negative float, whose bits order like it.
     std::vector<uint64_t> order;
-    order.reserve(ring.end - ring.begin);
-    for (uint32_t i = ring.begin; i < ring.end; ++i) {
+    order.reserve(size);
+    for (uint32_t i = begin; i < end; ++i) {
       const Vec3f& p = cloud.points[index_[i]];
       const float key = pseudo_azimuth(p.x, p.y);
       uint32_t bits;
@@ -75,33 +78,33 @@ RingIndex::RingIndex(const FeatureCloud& cloud, int threads) {
     thread_local std::vector<uint64_t> scratch;
     radix_sort(order, scratch, [](uint64_t k) { return k >> 32; });
     constexpr double kInf = std::numeric_limits<double>::infinity();
-    ring.tan_lo = kInf;
-    ring.tan_hi = -kInf;
+    double tan_lo = kInf, tan_hi = -kInf;
     bool origin = false;  // a point with no elevation: its ring's band is everything
-    for (uint32_t i = ring.begin; i < ring.end; ++i) {
-      const uint32_t k = uint32_t(order[i - ring.begin]), bits = uint32_t(order[i - ring.begin] >> 32);
+    for (uint32_t i = begin; i < end; ++i) {
+      const uint32_t k = uint32_t(order[i - begin]), bits = uint32_t(order[i - begin] >> 32);
       const Vec3f& p = cloud.points[k];
       points_[i] = p;
       std::memcpy(&azimuth_[i], &bits, sizeof bits);
       index_[i] = k;
       origin = origin || (p.x == 0.0f && p.y == 0.0f && p.z == 0.0f);
       const double t = tangent(p);
-      ring.tan_lo = std::min(ring.tan_lo, t);
-      ring.tan_hi = std::max(ring.tan_hi, t);
+      tan_lo = std::min(tan_lo, t);
+      tan_hi = std::max(tan_hi, t);
     }
-    if (origin) ring.tan_lo = -kInf, ring.tan_hi = kInf;
+    if (origin) tan_lo = -kInf, tan_hi = kInf;
     // Bucket b holds the keys in [4 b / kBuckets, 4 (b + 1) / kBuckets); the last also the key 4.
     uint32_t* table = buckets_.data() + ring.buckets;
-    const float* keys = azimuth_.data() + ring.begin;
-    const uint32_t size = ring.end - ring.begin;
+    const float* keys = azimuth_.data() + begin;
     uint32_t at = 0;
     for (std::size_t b = 0; b < kBuckets; ++b) {
       while (at < size && std::min(std::size_t(keys[at] * (kBuckets / 4.0f)), kBuckets - 1) < b) ++at;
       table[b] = at;
     }
     table[kBuckets] = size;
-    ring.scale_lo = 1.0 / (1.0 + ring.tan_lo * ring.tan_lo);
-    ring.scale_hi = 1.0 / (1.0 + ring.tan_hi * ring.tan_hi);
+    ring.tan_lo = tan_lo;
+    ring.tan_hi = tan_hi;
+    ring.scale_lo = 1.0 / (1.0 + tan_lo * tan_lo);
+    ring.scale_hi = 1.0 / (1.0 + tan_hi * tan_hi);
   });
   // Ring numbers to their rings by a table where the numbers span a few thousand (a sensor's: dozens).
   if (!rings_.empty() && int64_t(rings_.back().ring) - rings_.front().ring < kMaxRingTable) {
