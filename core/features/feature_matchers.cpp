@@ -100,6 +100,7 @@ class Partners {
     if (all != (needed() == 2 ? 3u : 1u)) return;  // a partner has no candidate: no factor
     for (const Crossed& x : crossed) {
       mask_ = x.competitions;
+      ring_ = x.ring;
       ref_.index().search(x.ring, q, *this);
     }
   }
@@ -113,10 +114,11 @@ class Partners {
     }
     return d;
   }
+  // Every point a ring search offers lies on the searched ring: its number needs no look-up in the cloud.
   void offer(uint32_t k, float d) {
     const bool forward = w_.forward(k);
     if (!forward && !w_.backward(k)) return;
-    const int c = competition(kind_, forward, ring_of(ref_.cloud(), k), scan_);
+    const int c = competition(kind_, forward, ring_, scan_);
     if (c >= 0) best_[c].offer(d, w_.rank(k), k);
   }
 
@@ -143,6 +145,7 @@ class Partners {
   int scan_;
   Best best_[2];
   unsigned mask_ = 0;
+  int ring_ = 0;  // the ring being searched
 };
 
 // The line (j, l).
