@@ -87,7 +87,9 @@ void FeatureOdometry::set_initial_motion(const Eigen::Isometry3d& T_first_second
 
 FeatureOdometry::Odometry FeatureOdometry::scan_to_scan(features::FeatureSet& f, FrameResult& r) {
   Odometry out;
-  out.result = match_last_frame(backend_, variant_, f, *last_corners_, *last_surfaces_, last_motion_);
+  const features::ScanReference corners(std::move(last_less_sharp_), backend_.host_threads());
+  const features::ScanReference surfaces(std::move(last_less_flat_), backend_.host_threads());
+  out.result = match_last_frame(backend_, variant_, f, corners, surfaces, last_motion_);
   out.T_start_end = out.result.T_target_source;
   r.odometry_stop = out.result.stop;
   return out;
@@ -238,8 +240,8 @@ FrameResult FeatureOdometry::add_frame(const PointCloud& scan, double stamp) {
     move_to_end(f.less_flat, odometry.T_start_end, backend_.host_threads());
   }
   if (variant_.scan_to_scan) {
-    last_corners_ = std::make_unique<features::ScanReference>(f.less_sharp, backend_.host_threads());
-    last_surfaces_ = std::make_unique<features::ScanReference>(f.less_flat, backend_.host_threads());
+    last_less_sharp_ = f.less_sharp;
+    last_less_flat_ = f.less_flat;
   }
   reference_at_end_ = variant_.deskew && !first;
   r.times.optimize = stage.lap();

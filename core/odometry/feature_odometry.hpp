@@ -55,8 +55,10 @@ class FeatureOdometry final : public OdometryPipeline {
   std::size_t frames_ = 0;
 
   // Scan-to-scan reference: the last frame's less-sharp and less-flat clouds (at its sweep's end when
-  // deskewing; the first frame's stay as measured, so the second frame is matched rigidly).
-  std::unique_ptr<features::ScanReference> last_corners_, last_surfaces_;
+  // deskewing; the first frame's stay as measured, so the second frame is matched rigidly). Their ring
+  // indices are built when this frame matches them, after its extraction has gone through the caches, so the
+  // searches find more of them there.
+  features::FeatureCloud last_less_sharp_, last_less_flat_;
   bool reference_at_end_ = false;
   Eigen::Isometry3d last_motion_ = Eigen::Isometry3d::Identity();  // the guess for the next scan-to-scan
   Eigen::Isometry3d T_world_odom_ = Eigen::Isometry3d::Identity();  // the odometry chain's tracked pose
