@@ -10,6 +10,7 @@
 #include "core/types/error.hpp"
 
 namespace canyon::features {
+
 double RingIndex::tangent(Vec3f p) {
   const double xy = std::sqrt(double(p.x) * p.x + double(p.y) * p.y);
   if (xy > 0.0) return double(p.z) / xy;

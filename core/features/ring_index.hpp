@@ -123,8 +123,8 @@ void RingIndex::walk(const Ring& r, const Probe& probe, Visitor& visitor) const 
     return cross * cross > limit * (px * px + py * py);
   };
   const std::size_t start = first_at_or_after(r, probe.key);
-  // Positions up from start and down from start - 1, each wrapping round the ring (no modulo: a division a
-  // step was a third of a search).
+  // Positions up from start and down from start - 1, each wrapping round the ring by a comparison rather
+  // than a modulo (an integer division a step).
   const std::size_t first = r.begin, last = r.end - 1;
   std::size_t up = first + (start == n ? 0 : start), down = start == 0 ? last : first + start - 1;
   std::size_t taken = 0;

@@ -236,7 +236,7 @@ ScanLines make_scan_lines(const PointCloud& scan, const ScanLineParams& params, 
   run_tasks(blocks, threads, [&](std::size_t k) {
     const Block b = block_of(k);
     // The task's write positions in its thread's own array, not in `offset`, whose blocks lie side by side
-    // (0.2 ms of the real HDL-32E scan's 1.05 ms on 2 threads); 32 bits, as n < 2^32 was checked.
+    // (0.14 ms of the real HDL-32E scan's 1.05 ms on 2 threads); 32 bits, as n < 2^32 was checked.
     thread_local std::vector<uint32_t> at;
     at.assign(offset.begin() + std::ptrdiff_t(k) * rings, offset.begin() + std::ptrdiff_t(k + 1) * rings);
     Vec3f* const points = lines.points.data();
