@@ -11,12 +11,14 @@
 
 #include "core/math/voxel_key.hpp"
 
-// Layout. Per class, a leaf (voxel of `leaf` m, keyed as in core/math/voxel_key.hpp) owns one point; the points
-// are stored by coarse cell (m leaves per axis, m*leaf >= radius) in compact arrays that a search scans. A
-// point's cell and cube follow from its coordinates, not from its leaf, so a search and a window test only
-// ever look at coordinates. A leaf's mean lies between its points and so in its own leaf, but for a 0.4 m
-// leaf that straddles a 50 m cube face the mean can cross the face: the cube is stored per point and
-// recomputed whenever the mean moves.
+// Layout. Per class, a leaf (voxel of `leaf` m, keyed as in core/math/voxel_key.hpp) owns one point, the mean
+// of what fell in it. The points are stored by coarse cell (m leaves per axis, m*leaf >= radius) in compact
+// arrays that a search scans. The mean of floats that share a leaf lies between the least and the greatest of
+// them (sums of same-signed terms and the division round monotonically, and leaves never straddle zero), and
+// so does its float, which therefore falls in the same leaf: a point's coordinates give its leaf, and its
+// leaf gives its cell. No index from leaves to points is needed; an insertion finds a leaf among the few
+// points of its cell. For a 0.4 m leaf that straddles a 50 m cube face the mean can cross the face, as cubes
+// are not aligned with leaves: the cube is stored per point and recomputed whenever the mean moves.
 
 namespace canyon::mapping {
 namespace {
@@ -27,17 +29,6 @@ using KeyMap = tsl::robin_map<uint64_t, V, VoxelKeyHash>;
 struct Entry {
   float x, y, z;
   uint32_t cube;  // kCubes: slot in the cube table; kBox: 0
-};
-
-// A cell's points, kept in the cell hash itself so that a search reaches them in two memory accesses.
-struct Cell {
-  std::vector<Entry> entries;
-  std::vector<uint64_t> leaves;  // the leaf of each entry, to find it again when another entry moves into its slot
-};
-
-struct LeafRef {
-  uint64_t cell;  // cell key
-  uint32_t pos;
 };
 
 // pcl::CropBox's inclusive box of +-box_half around the sensor.
@@ -60,8 +51,8 @@ int32_t floor_div(int32_t a, int32_t m) { return a / m - (a % m < 0 ? 1 : 0); }
 struct ClassMap {
   float leaf = 0, inv_leaf = 0;
   int32_t m = 1;  // leaves per cell edge
-  KeyMap<LeafRef> leaves;
-  KeyMap<Cell> cells;
+  KeyMap<std::vector<Entry>> cells;  // a cell's points, kept in the hash itself: two memory accesses away
+  std::size_t count = 0;
 
   // Cell coordinates of a leaf coordinate, clamped so that a query far outside the key range still works.
   VoxelCoord cell_coord(VoxelCoord l) const {
@@ -70,52 +61,17 @@ struct ClassMap {
     };
     return {c(l.x), c(l.y), c(l.z)};
   }
-  uint64_t cell_key(const Entry& e) const { return voxel_key(cell_coord(voxel_coord({e.x, e.y, e.z}, inv_leaf))); }
-
-  LeafRef place(const Entry& e, uint64_t leaf_key) {
-    const uint64_t key = cell_key(e);
-    Cell& cell = cells[key];
-    cell.entries.push_back(e);
-    cell.leaves.push_back(leaf_key);
-    return {key, uint32_t(cell.entries.size() - 1)};
-  }
-
-  // Removes the entry at `r` from its cell (the caller updates or erases its leaf); the cell's last entry
-  // takes its slot and its leaf is repointed, and an emptied cell is erased.
-  void unplace(LeafRef r) {
-    const auto it = cells.find(r.cell);
-    Cell& cell = it.value();
-    if (r.pos + 1 != cell.entries.size()) {
-      cell.entries[r.pos] = cell.entries.back();
-      cell.leaves[r.pos] = cell.leaves.back();
-      leaves.find(cell.leaves[r.pos]).value() = r;
-    }
-    cell.entries.pop_back();
-    cell.leaves.pop_back();
-    if (cell.entries.empty()) cells.erase(it);
-  }
+  uint64_t leaf_key(const Entry& e) const { return voxel_key({e.x, e.y, e.z}, inv_leaf); }
 
   // Deletes every point outside `box`.
   void crop(const Box& box) {
     for (auto it = cells.begin(); it != cells.end();) {
-      Cell& cell = it.value();
-      std::size_t kept = 0;
-      for (std::size_t i = 0; i < cell.entries.size(); ++i) {
-        const Entry& e = cell.entries[i];
-        if (!box.contains(e.x, e.y, e.z)) {
-          leaves.erase(cell.leaves[i]);
-          continue;
-        }
-        if (kept != i) {
-          cell.entries[kept] = e;
-          cell.leaves[kept] = cell.leaves[i];
-          leaves.find(cell.leaves[kept]).value().pos = uint32_t(kept);
-        }
-        ++kept;
-      }
-      cell.entries.resize(kept);
-      cell.leaves.resize(kept);
-      it = kept == 0 ? cells.erase(it) : std::next(it);
+      std::vector<Entry>& entries = it.value();
+      const auto kept = std::remove_if(entries.begin(), entries.end(),
+                                       [&](const Entry& e) { return !box.contains(e.x, e.y, e.z); });
+      count -= std::size_t(entries.end() - kept);
+      entries.erase(kept, entries.end());
+      it = entries.empty() ? cells.erase(it) : std::next(it);
     }
   }
 };
@@ -243,7 +199,7 @@ struct FeatureMap::Impl {
       if (count == k && cand[c].bound > out_d2[k - 1] * 1.00001f) break;
       const auto it = cm.cells.find(cand[c].key);
       if (it == cm.cells.end()) continue;
-      for (const Entry& e : it->second.entries) {
+      for (const Entry& e : it->second) {
         const float d2 = squared_gap(e.x, e.y, e.z, q);
         if (!(d2 < max_sq)) continue;
         const Vec3f p{e.x, e.y, e.z};
@@ -272,7 +228,7 @@ struct FeatureMap::Impl {
         for (int32_t z = lo.z; z <= hi.z; ++z) {
           const auto it = cm.cells.find(voxel_key(VoxelCoord{x, y, z}));
           if (it == cm.cells.end()) continue;
-          for (const Entry& e : it->second.entries)
+          for (const Entry& e : it->second)
             if (squared_gap(e.x, e.y, e.z, q) < max_sq && visible(e)) out.push_back({e.x, e.y, e.z});
         }
   }
@@ -310,63 +266,71 @@ void FeatureMap::insert(FeatureClass cls, const std::vector<Vec3f>& world_points
     cm.crop(crop_box);
   }
 
-  // New points grouped by leaf, in an order fixed by their values (leaf key, then coordinates), so that the
-  // sums and so the means do not depend on the order of the input. Non-finite and out-of-range points are
-  // dropped, as PCL's VoxelGrid drops non-finite ones.
-  std::vector<std::pair<uint64_t, uint32_t>> order;
+  // New points grouped by cell and leaf, in an order fixed by their values (cell key, leaf key, then
+  // coordinates), so that the sums and so the means do not depend on the order of the input. Non-finite and
+  // out-of-range points are dropped, as PCL's VoxelGrid drops non-finite ones.
+  struct Pending {
+    uint64_t cell, leaf;
+    uint32_t index;
+  };
+  std::vector<Pending> order;
   order.reserve(world_points.size());
   for (uint32_t i = 0; i < world_points.size(); ++i) {
     const Vec3f& p = world_points[i];
-    const uint64_t key = voxel_key(p, cm.inv_leaf);
+    const VoxelCoord c = voxel_coord(p, cm.inv_leaf);
+    const uint64_t key = voxel_key(c);
     if (key == kInvalidVoxelKey) continue;
     if (box && !crop_box.contains(p.x, p.y, p.z)) continue;
-    order.emplace_back(key, i);
+    order.push_back({voxel_key(cm.cell_coord(c)), key, i});
   }
-  std::sort(order.begin(), order.end(), [&](const auto& a, const auto& b) {
-    if (a.first != b.first) return a.first < b.first;
-    const Vec3f &p = world_points[a.second], &q = world_points[b.second];
+  std::sort(order.begin(), order.end(), [&](const Pending& a, const Pending& b) {
+    if (a.cell != b.cell) return a.cell < b.cell;
+    if (a.leaf != b.leaf) return a.leaf < b.leaf;
+    const Vec3f &p = world_points[a.index], &q = world_points[b.index];
     return std::make_tuple(p.x, p.y, p.z) < std::make_tuple(q.x, q.y, q.z);
   });
 
+  std::vector<uint64_t> old_leaves;  // the leaves of the cell's points before this insertion
   for (std::size_t begin = 0; begin < order.size();) {
-    const uint64_t leaf = order[begin].first;
-    double sum[3] = {0, 0, 0};
-    std::size_t end = begin;
-    for (; end < order.size() && order[end].first == leaf; ++end) {
-      const Vec3f& p = world_points[order[end].second];
-      sum[0] += p.x;
-      sum[1] += p.y;
-      sum[2] += p.z;
-    }
-    double n = double(end - begin);
-    begin = end;
-
-    const auto it = cm.leaves.find(leaf);
-    if (it != cm.leaves.end()) {
-      // PCL's VoxelGrid over the old and new points: the old point weighs as one point.
-      const LeafRef r = it->second;
-      const Entry& old = cm.cells.find(r.cell)->second.entries[r.pos];
-      sum[0] += old.x;
-      sum[1] += old.y;
-      sum[2] += old.z;
-      n += 1;
-    }
-    Entry e{float(sum[0] / n), float(sum[1] / n), float(sum[2] / n), 0};
-    e.cube = m.cube_slot(e);
-    if (it != cm.leaves.end()) {
-      const LeafRef r = it->second;
-      Entry& old = cm.cells.find(r.cell).value().entries[r.pos];
-      if (!box) --m.cube_count[old.cube][int(cls)];
-      if (r.cell == cm.cell_key(e)) {
-        old = e;
-      } else {
-        cm.unplace(r);
-        cm.leaves.find(leaf).value() = cm.place(e, leaf);
+    // One cell: only this cell's array changes until the next, so the reference stays valid.
+    std::vector<Entry>& entries = cm.cells[order[begin].cell];
+    old_leaves.clear();
+    for (const Entry& e : entries) old_leaves.push_back(cm.leaf_key(e));
+    const uint64_t cell = order[begin].cell;
+    for (; begin < order.size() && order[begin].cell == cell;) {
+      const uint64_t leaf = order[begin].leaf;
+      double sum[3] = {0, 0, 0};
+      std::size_t end = begin;
+      for (; end < order.size() && order[end].leaf == leaf; ++end) {
+        const Vec3f& p = world_points[order[end].index];
+        sum[0] += p.x;
+        sum[1] += p.y;
+        sum[2] += p.z;
       }
-    } else {
-      cm.leaves.emplace(leaf, cm.place(e, leaf));
+      double n = double(end - begin);
+      begin = end;
+
+      const std::size_t slot = std::size_t(std::find(old_leaves.begin(), old_leaves.end(), leaf) - old_leaves.begin());
+      const bool merge = slot < old_leaves.size();
+      if (merge) {
+        // PCL's VoxelGrid over the old and new points: the old point weighs as one point.
+        const Entry& old = entries[slot];
+        sum[0] += old.x;
+        sum[1] += old.y;
+        sum[2] += old.z;
+        n += 1;
+      }
+      Entry e{float(sum[0] / n), float(sum[1] / n), float(sum[2] / n), 0};
+      e.cube = m.cube_slot(e);
+      if (!box) ++m.cube_count[e.cube][int(cls)];
+      if (merge) {
+        if (!box) --m.cube_count[entries[slot].cube][int(cls)];
+        entries[slot] = e;
+      } else {
+        entries.push_back(e);
+        ++cm.count;
+      }
     }
-    if (!box) ++m.cube_count[e.cube][int(cls)];
   }
 }
 
@@ -448,8 +412,8 @@ std::size_t FeatureMap::window_size(FeatureClass cls) const {
   if (m.params.window == MapWindow::kBox) {
     // No per-box counts: one pass over the points (F-LOAM's map is the box after each insert anyway).
     if (!m.window_set) return 0;
-    for (const auto& [key, cell] : m.classes[int(cls)].cells)
-      for (const Entry& e : cell.entries) n += m.window_box.contains(e.x, e.y, e.z) ? 1 : 0;
+    for (const auto& [key, entries] : m.classes[int(cls)].cells)
+      for (const Entry& e : entries) n += m.window_box.contains(e.x, e.y, e.z) ? 1 : 0;
     return n;
   }
   for (std::size_t s = 0; s < m.cube_coord.size(); ++s)
@@ -457,15 +421,14 @@ std::size_t FeatureMap::window_size(FeatureClass cls) const {
   return n;
 }
 
-std::size_t FeatureMap::size(FeatureClass cls) const { return impl_->classes[int(cls)].leaves.size(); }
+std::size_t FeatureMap::size(FeatureClass cls) const { return impl_->classes[int(cls)].count; }
 
 std::vector<Vec3f> FeatureMap::points(FeatureClass cls) const {
   const ClassMap& cm = impl_->classes[int(cls)];
   std::vector<std::pair<uint64_t, Vec3f>> keyed;
-  keyed.reserve(cm.leaves.size());
-  for (const auto& [key, cell] : cm.cells)
-    for (std::size_t i = 0; i < cell.entries.size(); ++i)
-      keyed.push_back({cell.leaves[i], {cell.entries[i].x, cell.entries[i].y, cell.entries[i].z}});
+  keyed.reserve(cm.count);
+  for (const auto& [key, entries] : cm.cells)
+    for (const Entry& e : entries) keyed.push_back({cm.leaf_key(e), {e.x, e.y, e.z}});
   std::sort(keyed.begin(), keyed.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   std::vector<Vec3f> out;
   out.reserve(keyed.size());

@@ -9,11 +9,13 @@
 #include <cstdio>
 #include <map>
 #include <random>
+#include <set>
 #include <stdexcept>
 #include <tuple>
 #include <vector>
 
 #include "core/mapping/feature_map.hpp"
+#include "core/math/voxel_key.hpp"
 
 namespace canyon::mapping {
 namespace {
@@ -289,6 +291,39 @@ TEST(FeatureMap, LeafIsMeanOfOldPointAndNewPoints) {
       ref[int(cls)] = voxel_grid(old_and_new, cls == kCorner ? 0.2f : 0.4f);
       expect_near(big.points(cls), as_points(ref[int(cls)]));
       EXPECT_EQ(big.size(cls), ref[int(cls)].size());
+    }
+  }
+}
+
+// The map finds a leaf's point through the leaf's cell, which holds only because a mean of floats that share
+// a leaf stays in it. Points on and beside leaf faces (the float each side of k * leaf, where the float
+// product with 1/leaf decides), on both sides of zero and far out, inserted again and again.
+TEST(FeatureMap, MeansStayInTheLeafOfTheirPoints) {
+  FeatureMapParams params;
+  FeatureMap map(params);
+  std::mt19937 rng(7);
+  std::vector<Vec3f> pts;
+  for (float base : {0.0f, 0.2f, -0.2f, 1.0f, -3.4f, 97.6f, -1000.2f}) {
+    for (int step = -3; step <= 3; ++step) {
+      float v = base;
+      for (int s = 0; s < std::abs(step); ++s) v = std::nextafter(v, step < 0 ? -1e9f : 1e9f);
+      pts.push_back({v, 0.1f, 0.1f});
+      pts.push_back({0.1f, v, -v});
+      pts.push_back({v, v, v});
+    }
+  }
+  std::set<uint64_t> leaves[2];
+  const float leaf[2] = {params.corner_leaf, params.surface_leaf};
+  for (int round = 0; round < 6; ++round) {
+    std::shuffle(pts.begin(), pts.end(), rng);
+    const std::vector<Vec3f> part(pts.begin(), pts.begin() + std::ptrdiff_t(pts.size() / 2 + round));
+    for (FeatureClass cls : {kCorner, kSurface}) {
+      map.insert(cls, part, at(0, 0, 0));
+      for (const Vec3f& p : part) leaves[int(cls)].insert(voxel_key(p, 1.0f / leaf[int(cls)]));
+      EXPECT_EQ(map.size(cls), leaves[int(cls)].size());
+      std::set<uint64_t> held;
+      for (const Vec3f& p : map.points(cls)) held.insert(voxel_key(p, 1.0f / leaf[int(cls)]));
+      EXPECT_EQ(held, leaves[int(cls)]) << "round " << round;
     }
   }
 }
