@@ -54,6 +54,13 @@ struct ClassMap {
   KeyMap<std::vector<Entry>> cells;  // a cell's points, kept in the hash itself: two memory accesses away
   std::size_t count = 0;
 
+  // kCubes: every cube that ever held a point of the class, with its point count and whether it is in the
+  // window. Per class, so that the two classes can be filled at the same time.
+  KeyMap<uint32_t> cube_of;
+  std::vector<VoxelCoord> cube_coord;
+  std::vector<std::size_t> cube_count;
+  std::vector<uint8_t> cube_visible;
+
   // Cell coordinates of a leaf coordinate, clamped so that a query far outside the key range still works.
   VoxelCoord cell_coord(VoxelCoord l) const {
     const auto c = [&](int32_t v) {
@@ -113,12 +120,6 @@ struct FeatureMap::Impl {
   FeatureMapParams params;
   std::array<ClassMap, 2> classes;
 
-  // kCubes: every cube that ever held a point, with its point count per class and whether it is in the window.
-  KeyMap<uint32_t> cube_of;
-  std::vector<VoxelCoord> cube_coord;
-  std::vector<std::array<std::size_t, 2>> cube_count;
-  std::vector<uint8_t> cube_visible;
-
   // The window. kCubes: the sensor's cube and, for each offset within half_extent, whether that cube passes.
   bool window_set = false;
   VoxelCoord window_centre{};
@@ -142,14 +143,14 @@ struct FeatureMap::Impl {
   }
 
   // kCubes: the cube slot of a point, created on first use; kBox keeps no cubes.
-  uint32_t cube_slot(const Entry& e) {
+  uint32_t cube_slot(ClassMap& cm, const Entry& e) const {
     if (params.window == MapWindow::kBox) return 0;
     const VoxelCoord c = cube_coord_of(e.x, e.y, e.z);
-    const auto [it, inserted] = cube_of.try_emplace(voxel_key(c), uint32_t(cube_coord.size()));
+    const auto [it, inserted] = cm.cube_of.try_emplace(voxel_key(c), uint32_t(cm.cube_coord.size()));
     if (inserted) {
-      cube_coord.push_back(c);
-      cube_count.push_back({0, 0});
-      cube_visible.push_back(cube_in_window(c) ? 1 : 0);
+      cm.cube_coord.push_back(c);
+      cm.cube_count.push_back(0);
+      cm.cube_visible.push_back(cube_in_window(c) ? 1 : 0);
     }
     return it->second;
   }
@@ -211,9 +212,9 @@ struct FeatureMap::Impl {
 
   // Calls f(visible) with the window's test of an entry: the box, or the cubes' flags.
   template <typename F>
-  auto with_window(const F& f) const {
+  auto with_window(const ClassMap& cm, const F& f) const {
     if (params.window == MapWindow::kBox) return f([&](const Entry& e) { return window_box.contains(e.x, e.y, e.z); });
-    const uint8_t* visible = cube_visible.data();
+    const uint8_t* visible = cm.cube_visible.data();
     return f([visible](const Entry& e) { return visible[e.cube] != 0; });
   }
 
@@ -321,10 +322,10 @@ void FeatureMap::insert(FeatureClass cls, const std::vector<Vec3f>& world_points
         n += 1;
       }
       Entry e{float(sum[0] / n), float(sum[1] / n), float(sum[2] / n), 0};
-      e.cube = m.cube_slot(e);
-      if (!box) ++m.cube_count[e.cube][int(cls)];
+      e.cube = m.cube_slot(cm, e);
+      if (!box) ++cm.cube_count[e.cube];
       if (merge) {
-        if (!box) --m.cube_count[entries[slot].cube][int(cls)];
+        if (!box) --cm.cube_count[entries[slot].cube];
         entries[slot] = e;
       } else {
         entries.push_back(e);
@@ -370,7 +371,8 @@ void FeatureMap::set_window(const Eigen::Isometry3d& T_world_sensor) {
           m.window_mask[i] = seen ? 1 : 0;
         }
   }
-  for (std::size_t s = 0; s < m.cube_coord.size(); ++s) m.cube_visible[s] = m.cube_in_window(m.cube_coord[s]);
+  for (ClassMap& cm : m.classes)
+    for (std::size_t s = 0; s < cm.cube_coord.size(); ++s) cm.cube_visible[s] = m.cube_in_window(cm.cube_coord[s]);
 }
 
 int FeatureMap::nearest(FeatureClass cls, Vec3f q, int k, float max_squared_distance, Vec3f* points,
@@ -382,7 +384,7 @@ int FeatureMap::nearest(FeatureClass cls, Vec3f q, int k, float max_squared_dist
     throw std::invalid_argument("FeatureMap::nearest: max_squared_distance exceeds radius^2");
   if (k <= 0 || !m.window_set || max_squared_distance <= 0) return 0;
   const ClassMap& cm = m.classes[int(cls)];
-  return m.with_window(
+  return m.with_window(cm, 
       [&](const auto& visible) { return m.search(cm, q, k, max_squared_distance, points, squared_distances, visible); });
 }
 
@@ -391,7 +393,7 @@ void FeatureMap::within(FeatureClass cls, Vec3f q, float max_squared_distance, s
   const Impl& m = *impl_;
   if (!m.window_set || !(max_squared_distance > 0)) return;
   const ClassMap& cm = m.classes[int(cls)];
-  m.with_window([&](const auto& visible) { m.gather(cm, q, max_squared_distance, out, visible); });
+  m.with_window(cm, [&](const auto& visible) { m.gather(cm, q, max_squared_distance, out, visible); });
 }
 
 int nearest_among(const std::vector<Vec3f>& points, Vec3f q, int k, float max_squared_distance, Vec3f* out,
@@ -416,8 +418,9 @@ std::size_t FeatureMap::window_size(FeatureClass cls) const {
       for (const Entry& e : entries) n += m.window_box.contains(e.x, e.y, e.z) ? 1 : 0;
     return n;
   }
-  for (std::size_t s = 0; s < m.cube_coord.size(); ++s)
-    if (m.cube_visible[s]) n += m.cube_count[s][int(cls)];
+  const ClassMap& cm = m.classes[int(cls)];
+  for (std::size_t s = 0; s < cm.cube_coord.size(); ++s)
+    if (cm.cube_visible[s]) n += cm.cube_count[s];
   return n;
 }
 

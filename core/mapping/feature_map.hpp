@@ -53,7 +53,8 @@ class FeatureMap {
   // Adds world-frame points of one class. A point falling in an occupied leaf replaces the leaf's point by the
   // mean of the old point and every new point in that leaf (PCL's VoxelGrid over the old and new points);
   // points in empty leaves are averaged per leaf. kBox: crops to the box around T_world_sensor first (new
-  // points outside it are dropped too, as F-LOAM crops after appending).
+  // points outside it are dropped too, as F-LOAM crops after appending). The two classes may be filled at the
+  // same time, by two threads; nothing else may use the map during an insert.
   void insert(FeatureClass cls, const std::vector<Vec3f>& world_points, const Eigen::Isometry3d& T_world_sensor);
 
   // Selects the sub-map around the sensor; searches and window_size() see only it. Cheap: no copy. Until the

@@ -178,8 +178,11 @@ void FeatureOdometry::remember(const std::vector<Vec3f>& corners, const std::vec
     keyframes_.add(T_world_sensor, to_world(corners, T_world_sensor), to_world(surfaces, T_world_sensor));
     return;
   }
-  map_.insert(FeatureClass::kCorner, to_world(corners, T_world_sensor), T_world_sensor);
-  map_.insert(FeatureClass::kSurface, to_world(surfaces, T_world_sensor), T_world_sensor);
+  // The classes fill on two threads: an insert is serial within a class, and A-LOAM inserts every frame.
+  run_tasks(2, backend_.host_threads(), [&](std::size_t c) {
+    const FeatureClass cls = c == 0 ? FeatureClass::kCorner : FeatureClass::kSurface;
+    map_.insert(cls, to_world(c == 0 ? corners : surfaces, T_world_sensor), T_world_sensor);
+  });
 }
 
 FrameResult FeatureOdometry::add_frame(const PointCloud& scan, double stamp) {
