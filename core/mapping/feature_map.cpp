@@ -83,6 +83,19 @@ struct ClassMap {
   }
 };
 
+// Every rank triple of [0, 4)^3 ordered by the sum of its ranks (then lexicographically).
+constexpr std::array<std::array<uint8_t, 3>, 64> rank_order() {
+  std::array<std::array<uint8_t, 3>, 64> t{};
+  int n = 0;
+  for (int sum = 0; sum <= 9; ++sum)
+    for (int x = 0; x < 4; ++x)
+      for (int y = 0; y < 4; ++y)
+        for (int z = 0; z < 4; ++z)
+          if (x + y + z == sum) t[std::size_t(n++)] = {uint8_t(x), uint8_t(y), uint8_t(z)};
+  return t;
+}
+constexpr std::array<std::array<uint8_t, 3>, 64> kRankOrder = rank_order();
+
 // Strict weak order of search results: squared distance, then coordinates. Two map points with equal
 // coordinates are interchangeable in the output, so the result depends only on the window's content.
 bool before(float da, const Vec3f& a, float db, const Vec3f& b) {
@@ -112,6 +125,24 @@ inline void take(const Vec3f& p, float d2, int k, int& count, Vec3f* out, float*
   }
   out_d2[i] = d2;
   out[i] = p;
+}
+
+// Offers every visible point of `points` (Entry or Vec3f) closer than sqrt(max_sq) to the k best. Only a point
+// no farther than the k-th found so far can enter (a tie enters by its coordinates), so once k are found
+// most points are turned away by one comparison.
+template <typename Points, typename Visible>
+void offer(const Points& points, Vec3f q, int k, float max_sq, int& count, Vec3f* out, float* out_d2,
+           const Visible& visible) {
+  float limit = count == k ? out_d2[k - 1] : max_sq;
+  for (const auto& e : points) {
+    const float d2 = squared_gap(e.x, e.y, e.z, q);
+    if (!(d2 <= limit) || !(d2 < max_sq)) continue;
+    const Vec3f p{e.x, e.y, e.z};
+    if (enters(p, d2, k, count, out, out_d2) && visible(e)) {
+      take(p, d2, k, count, out, out_d2);
+      if (count == k) limit = out_d2[k - 1];
+    }
+  }
 }
 
 }  // namespace
@@ -155,9 +186,10 @@ struct FeatureMap::Impl {
     return it->second;
   }
 
-  // Cells near q in order of their distance, each scanned while it can still hold a point that beats the
-  // k-th found so far. The bounds are widened by more than float rounding (in the keys, the cell edges and
-  // the squared distance), so no point that the exact order would pick is skipped.
+  // Cells near q, nearest first, each scanned while it can still hold a point that beats the k-th found so
+  // far. The bounds are widened by more than float rounding (in the keys, the cell edges and the squared
+  // distance), so no point that the exact order would pick is skipped. The result does not depend on the
+  // order the cells are visited in: ties are broken by coordinates.
   template <typename Visible>
   int search(const ClassMap& cm, Vec3f q, int k, float max_sq, Vec3f* out, float* out_d2,
              const Visible& visible) const {
@@ -169,43 +201,35 @@ struct FeatureMap::Impl {
     const VoxelCoord hi = cm.cell_coord(voxel_coord({q.x + g, q.y + g, q.z + g}, cm.inv_leaf));
     const int32_t lo_c[3] = {lo.x, lo.y, lo.z}, n[3] = {hi.x - lo.x + 1, hi.y - lo.y + 1, hi.z - lo.z + 1};
     const double w = double(cm.m) * cm.leaf, qc[3] = {q.x, q.y, q.z};
-    float gap2[3][4];  // per axis, a lower bound of the squared distance to the points of each cell
+    // Per axis, the cells lo..hi by their lower bound of the squared distance to q, nearest first.
+    float gap2[3][4];
+    int32_t cell[3][4];
     for (int a = 0; a < 3; ++a) {
       if (n[a] > 4) return 0;  // not reachable, as said above; it guards the arrays
       const double slack = 1e-6 * (std::abs(qc[a]) + w + 1.0);
       for (int i = 0; i < n[a]; ++i) {
         const double c0 = double(lo_c[a] + i) * w, gap = std::max({0.0, c0 - qc[a], qc[a] - (c0 + w)});
         const double bound = std::max(0.0, gap - slack);
-        gap2[a][i] = float(bound * bound);
+        const float b = float(bound * bound);
+        int r = i;
+        for (; r > 0 && gap2[a][r - 1] > b; --r) {
+          gap2[a][r] = gap2[a][r - 1];
+          cell[a][r] = cell[a][r - 1];
+        }
+        gap2[a][r] = b;
+        cell[a][r] = lo_c[a] + i;
       }
     }
-    struct Candidate {
-      float bound;
-      uint64_t key;
-    };
-    Candidate cand[64];
-    int n_cand = 0;
-    for (int i = 0; i < n[0]; ++i)
-      for (int j = 0; j < n[1]; ++j)
-        for (int l = 0; l < n[2]; ++l) {
-          const float bound = gap2[0][i] + gap2[1][j] + gap2[2][l];
-          if (bound > max_sq * 1.00001f) continue;
-          int c = n_cand++;
-          for (; c > 0 && cand[c - 1].bound > bound; --c) cand[c] = cand[c - 1];
-          cand[c] = {bound, voxel_key(VoxelCoord{lo.x + i, lo.y + j, lo.z + l})};
-        }
-
+    // The cells in order of the sum of their ranks on the three axes, which is nearly the order of their
+    // bounds; a cell is skipped when its bound exceeds the gate or the k-th distance found so far.
     int count = 0;
-    for (int c = 0; c < n_cand; ++c) {
-      if (count == k && cand[c].bound > out_d2[k - 1] * 1.00001f) break;
-      const auto it = cm.cells.find(cand[c].key);
+    for (const std::array<uint8_t, 3>& r : kRankOrder) {
+      if (r[0] >= n[0] || r[1] >= n[1] || r[2] >= n[2]) continue;
+      const float bound = gap2[0][r[0]] + gap2[1][r[1]] + gap2[2][r[2]];
+      if (bound > (count == k ? out_d2[k - 1] : max_sq) * 1.00001f) continue;
+      const auto it = cm.cells.find(voxel_key(VoxelCoord{cell[0][r[0]], cell[1][r[1]], cell[2][r[2]]}));
       if (it == cm.cells.end()) continue;
-      for (const Entry& e : it->second) {
-        const float d2 = squared_gap(e.x, e.y, e.z, q);
-        if (!(d2 < max_sq)) continue;
-        const Vec3f p{e.x, e.y, e.z};
-        if (enters(p, d2, k, count, out, out_d2) && visible(e)) take(p, d2, k, count, out, out_d2);
-      }
+      offer(it->second, q, k, max_sq, count, out, out_d2, visible);
     }
     return count;
   }
@@ -400,11 +424,7 @@ int nearest_among(const std::vector<Vec3f>& points, Vec3f q, int k, float max_sq
                   float* squared_distances) {
   int count = 0;
   if (k <= 0) return 0;
-  for (const Vec3f& p : points) {
-    const float d2 = squared_gap(p.x, p.y, p.z, q);
-    if (d2 < max_squared_distance && enters(p, d2, k, count, out, squared_distances))
-      take(p, d2, k, count, out, squared_distances);
-  }
+  offer(points, q, k, max_squared_distance, count, out, squared_distances, [](const Vec3f&) { return true; });
   return count;
 }
 
