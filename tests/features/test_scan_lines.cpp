@@ -10,6 +10,7 @@
 #include <set>
 
 #include "core/features/scan_lines.hpp"
+#include "core/math/fast_atan2.hpp"
 #include "core/types/error.hpp"
 
 namespace canyon::features {
@@ -211,7 +212,8 @@ TEST(ScanLines, AzimuthClockRunsOverTheSweep) {
 // A.2's loop as loam_velodyne and A-LOAM write it, one point after another in input order, against
 // make_scan_lines (which finds the half-turn first and then times the points on several threads), on a
 // sweep whose azimuths jitter back and forth, so that the wrap-arounds of both branches and the point that
-// sets halfPassed (not shifted by 2 pi) all occur.
+// sets halfPassed (not shifted by 2 pi) all occur. The loop takes the arctangent canyon uses for the
+// originals' atan2f, fast_atan2 (tests/math/test_fast_atan2.cpp checks it against the exact one).
 TEST(ScanLines, AzimuthClockMatchesTheOriginalLoop) {
   const double pi = M_PI;
   PointCloud sweep = hdl32e_sweep(1200, 2.0f);
@@ -225,10 +227,10 @@ TEST(ScanLines, AzimuthClockMatchesTheOriginalLoop) {
   // The last point 0.8 pi past the first one's azimuth (a sweep of 1.4 turns): then the point that sets
   // halfPassed gets another time in the first branch than it would in the second.
   const Vec3f first = sweep.points.front();
-  const float start = -std::atan2(first.y, first.x);
+  const float start = -fast_atan2(first.y, first.x);
   sweep.points.back() = at(13.1f, kHdl32e[31], -(start + 0.8f * float(pi)));
   const Vec3f last = sweep.points.back();
-  float end = -std::atan2(last.y, last.x) + 2 * float(pi);
+  float end = -fast_atan2(last.y, last.x) + 2 * float(pi);
   if (end - start > 3 * pi)
     end -= 2 * pi;
   else if (end - start < pi)
@@ -236,7 +238,7 @@ TEST(ScanLines, AzimuthClockMatchesTheOriginalLoop) {
   bool half_passed = false;
   std::vector<std::vector<float>> expected(32);
   for (std::size_t i = 0; i < sweep.size(); ++i) {
-    float ori = -std::atan2(sweep.points[i].y, sweep.points[i].x);
+    float ori = -fast_atan2(sweep.points[i].y, sweep.points[i].x);
     if (!half_passed) {
       if (ori < start - pi / 2)
         ori += 2 * pi;
