@@ -340,6 +340,28 @@ TEST(Ros1BagErrors, AMalformedConnectionHeaderIsNeverGivenToTheLibrary) {
   EXPECT_EQ(bag->size(), 2u);
 }
 
+// Found by tests/fuzz in a CI rehearsal: an index entry whose time (sec, nsec) overflows when ros::Time
+// normalises it; rosbag_storage throws std::runtime_error, not its BagException, from inside Bag::open. The
+// bag is read in record order instead, with a warning that names the file and the library's reason.
+TEST(Ros1BagErrors, AnIndexTimeOutOfRangeFallsBackToTheRecords) {
+  CANYON_REQUIRE_DATA(kPairBag);
+  std::string bytes = test::read_file(data(kPairBag));
+  const BagBytes bag_bytes{bytes};
+  const std::size_t index = bag_bytes.find(13, '\x04');
+  const std::size_t entry = bag_bytes.data_at(index);  // the first entry: sec, nsec, offset
+  put_u32(bytes, entry, 0xFFFFFFFFu);
+  put_u32(bytes, entry + 4, 0xFFFFFFFFu);
+  const fs::path bad = test::temp_dir("ros1_errors") / "index_time.bag";
+  test::write_file(bad, bytes);
+  const auto bag = open_recording(bad);
+  ASSERT_EQ(bag->warnings().size(), 1u);
+  EXPECT_NE(bag->warnings()[0].find("index_time.bag"), std::string::npos) << bag->warnings()[0];
+  EXPECT_NE(bag->warnings()[0].find("no usable index"), std::string::npos) << bag->warnings()[0];
+  EXPECT_NE(bag->warnings()[0].find("out of dual 32-bit range"), std::string::npos) << bag->warnings()[0];
+  EXPECT_EQ(bag->size(), 2u);
+  EXPECT_GT(bag->read(1).size(), 60000u);
+}
+
 // Found by tests/fuzz: lengths and sizes that the file cannot hold were allocated for (up to 4 GiB) by rosbag_storage
 // and by canyon's record reader, before either found the file too short. Neither is given such a bag now.
 TEST(Ros1BagErrors, LengthsPastTheEndOfTheFileAreRefusedBeforeAllocating) {

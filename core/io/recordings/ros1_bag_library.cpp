@@ -24,7 +24,7 @@ class LibraryMessages final : public Ros1Messages {
       for (const rosbag::ConnectionInfo* c : all.getConnections()) by_name[c->topic] = {c->topic, c->datatype, 0};
       for (const rosbag::MessageInstance& m : all) ++by_name[m.getTopic()].messages;
       for (auto& [name, topic] : by_name) topics_.push_back(topic);
-    } catch (const rosbag::BagException& e) {
+    } catch (const std::exception& e) {  // rosbag::BagException, and ros::Time's range error on a bad index time
       throw_file_error(path, std::string("rosbag_storage cannot read it: ") + e.what());
     }
   }
@@ -36,7 +36,7 @@ class LibraryMessages final : public Ros1Messages {
     try {
       rosbag::View view(bag_, rosbag::TopicQuery(topic));
       for (const rosbag::MessageInstance& m : view) messages_.push_back(m);
-    } catch (const rosbag::BagException& e) {
+    } catch (const std::exception& e) {
       throw_file_error(path_, "topic " + topic + ": " + e.what());
     }
   }
