@@ -72,16 +72,6 @@ RingOfTangent::RingOfTangent(RingFormula formula, const LidarFan& fan)
   }
 }
 
-int RingOfTangent::operator()(float t) const {
-  if (!by_thresholds_) return ring_for_elevation(elevation_of_tangent(t), formula_, fan_);
-  // Outside the fan, and NaN (which fails both tests).
-  if (!(t >= first_[0] && t < first_[std::size_t(rings_)])) return -1;
-  const int b = std::clamp(int((t - bin_origin_) * bin_scale_), 0, kBins - 1);
-  int l = bin_level_[std::size_t(b)];
-  // The ring with first_[l] <= t < first_[l + 1], from the bin's guess.
-  while (l + 1 < rings_ && first_[std::size_t(l + 1)] <= t) ++l;
-  while (l > 0 && first_[std::size_t(l)] > t) --l;
-  return l;
-}
+int RingOfTangent::by_formula(float t) const { return ring_for_elevation(elevation_of_tangent(t), formula_, fan_); }
 
 }  // namespace canyon::features

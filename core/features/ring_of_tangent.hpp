@@ -4,6 +4,7 @@
 // order), so it is fixed by the smallest t of each ring: found once for a fan by bisection over the floats,
 // and each point's ring is then read off those thresholds. The answer is the formula's to the bit; where
 // the float arctangent would not keep order within 64 ulps of a threshold the formula is evaluated instead.
+#include <algorithm>
 #include <array>
 #include <cstdint>
 
@@ -17,8 +18,19 @@ float elevation_of_tangent(float t);
 class RingOfTangent {
  public:
   RingOfTangent(RingFormula formula, const LidarFan& fan);
-  // ring_for_elevation(elevation_of_tangent(t), formula, fan): -1 outside the fan, and for a NaN t.
-  int operator()(float t) const;
+  // ring_for_elevation(elevation_of_tangent(t), formula, fan): -1 outside the fan, and for a NaN t. Inline: it
+  // runs once a point in the scan lines' first pass.
+  int operator()(float t) const {
+    if (!by_thresholds_) return by_formula(t);
+    // Outside the fan, and NaN (which fails both tests).
+    if (!(t >= first_[0] && t < first_[std::size_t(rings_)])) return -1;
+    const int b = std::clamp(int((t - bin_origin_) * bin_scale_), 0, kBins - 1);
+    int l = bin_level_[std::size_t(b)];
+    // The ring with first_[l] <= t < first_[l + 1], from the bin's guess.
+    while (l + 1 < rings_ && first_[std::size_t(l + 1)] <= t) ++l;
+    while (l > 0 && first_[std::size_t(l)] > t) --l;
+    return l;
+  }
   // Whether the thresholds are used (false: every point evaluates the formula).
   bool by_thresholds() const { return by_thresholds_; }
   bool built_for(RingFormula formula, const LidarFan& fan) const {
@@ -29,6 +41,7 @@ class RingOfTangent {
  private:
   // The formula's value for t with both outsides told apart: -1 below the fan, rings_ above it.
   int level(float t) const;
+  int by_formula(float t) const;
 
   static constexpr int kMaxRings = 1024;
   static constexpr int kBins = 2048;
