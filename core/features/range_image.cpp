@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/math/fast_atan2.hpp"
 #include "core/parallel/host_tasks.hpp"
 #include "core/types/error.hpp"
 
@@ -54,25 +55,15 @@ inline int row_of(const Vec3f& p, const RangeImageParams& params) {
   return int(r);
 }
 
-// atan2 in degrees within kFastAtanErrDeg (a degree-11 odd polynomial on [0, 1]; measured worst 1.2e-4 deg).
-// The projection uses it to find the pixel, and takes LeGO-LOAM's exact expression only for the points whose
+// atan2 in degrees within kFastAtanErrDeg: core/math/fast_atan2.hpp's 3.5e-7 rad is 2e-5 deg, and the
+// conversion adds at most half an ulp of 180 (8e-6 deg); the bound keeps a wide margin over both. The
+// projection uses it to find the pixel, and takes LeGO-LOAM's exact expression only for the points whose
 // approximate angle lies within the error (plus the exact expression's own float rounding) of a bin edge, so
 // the pixels are those of the exact formula.
 constexpr float kFastAtanErrDeg = 3e-4f;
 constexpr float kExactSlackDeg = 1e-4f;
 
-inline float fast_atan2_deg(float y, float x) {
-  const float ax = std::fabs(x), ay = std::fabs(y);
-  const float mx = std::max(ax, ay), mn = std::min(ax, ay);
-  const float a = mn / mx, q = a * a;
-  float r = (((((-0.01172120f * q + 0.05265332f) * q - 0.11643287f) * q + 0.19354346f) * q - 0.33262347f) * q +
-             0.99997726f) *
-            a;
-  if (ay > ax) r = 1.57079637f - r;
-  if (x < 0.0f) r = 3.14159274f - r;
-  if (y < 0.0f) r = -r;
-  return r * 57.2957795f;
-}
+inline float fast_atan2_deg(float y, float x) { return fast_atan2(y, x) * 57.2957795f; }
 
 class FastPixel {
  public:

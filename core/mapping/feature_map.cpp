@@ -408,7 +408,7 @@ int FeatureMap::nearest(FeatureClass cls, Vec3f q, int k, float max_squared_dist
     throw std::invalid_argument("FeatureMap::nearest: max_squared_distance exceeds radius^2");
   if (k <= 0 || !m.window_set || max_squared_distance <= 0) return 0;
   const ClassMap& cm = m.classes[int(cls)];
-  return m.with_window(cm, 
+  return m.with_window(cm,
       [&](const auto& visible) { return m.search(cm, q, k, max_squared_distance, points, squared_distances, visible); });
 }
 
