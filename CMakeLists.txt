@@ -17,7 +17,8 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 # The default build runs on any x86-64 CPU. CANYON_NATIVE=ON tunes it for the build host (-march=native), or
-# CANYON_X86_ISA names a level (x86-64-v3: AVX2, BMI2, FMA), for 3-11% a frame (benchmarks/RESULTS.md). The flag
+# CANYON_X86_ISA names a level (x86-64-v3: AVX2, BMI2, FMA). The default build also carries an AVX2 build of NDT's
+# kernel, chosen at run time (cpu/isa.hpp): of a frame, that kernel is where the ISA pays (benchmarks/RESULTS.md). The flag
 # is a directory option of canyon's own targets, never part of what a dependant inherits through find_package.
 # Fused multiply-adds stay off where parity needs it.
 option(CANYON_NATIVE "Tune host code for the build machine (-march=native)" OFF)

@@ -5,9 +5,21 @@
 #include "core/math/voxel_key.hpp"
 #include "core/types/error.hpp"
 #include "cpu/fixed_chunk_reduce.hpp"
+#include "cpu/isa.hpp"
+#include "cpu/voxel_pairs.hpp"
 
 namespace canyon::cpu {
+
+#if defined(CANYON_CPU_AVX2_KERNELS)
+namespace avx2 {
+LinearSystem6 linearize_ndt(const GaussianVoxelMap& map, const PointCloud& source, const Rigidf& T,
+                            const VoxelSearch& search, const CorrespondenceParams& params, int threads);
+}  // namespace avx2
+#endif
+
 namespace {
+
+#include "cpu/ndt_linearize.inl"
 
 // Every source point against its nearest target point within max_distance.
 template <typename Factor>
@@ -21,24 +33,13 @@ LinearSystem6 linearize_nearest(const CpuKdTreeTarget& target, const PointCloud&
   });
 }
 
-// Every source point against the voxels `search` visits around it (and, with a distance bound, whose means
-// lie within it). prepare(i, moved) computes what point i brings to all its voxels; add(point, v, acc) adds
-// one pair.
+// Every source point against the voxels `search` visits around it (cpu/voxel_pairs.hpp).
 template <typename Prepare, typename Add>
 LinearSystem6 linearize_voxels(const GaussianVoxelMap& map, const PointCloud& source, const Rigidf& T,
                                const VoxelSearch& search, int threads, Prepare prepare, Add add) {
   const float inv = 1.0f / map.resolution;
   return fixed_chunk_reduce(int64_t(source.size()), threads, [&](int64_t i, LinearSystem6& acc) {
-    const Vec3f moved = apply(T, source.points[i]);
-    const VoxelCoord c = voxel_coord(moved, inv);
-    bool prepared = false;
-    decltype(prepare(i, moved)) point{};
-    for (int o = 0; o < search.offsets.count; ++o) {
-      const int64_t v = map.find(voxel_key(c + search.offsets.offset[o]));
-      if (v < 0 || !(squared_norm(moved - map.means[v]) <= search.max_squared_distance)) continue;
-      if (!prepared) point = prepare(i, moved), prepared = true;
-      add(point, uint32_t(v), acc);
-    }
+    add_voxel_pairs(map, inv, source, T, search, i, prepare, add, acc);
   });
 }
 
@@ -76,17 +77,11 @@ LinearSystem6 linearize(const BackendTarget& target, const PointCloud& source, c
       });
     }
     if (params.factor == FactorKind::kNdt && vm->ndt) {
-      struct Point {
-        Vec3f moved;
-        NdtPointDerivatives derivatives;
-      };
-      const bool hessian = params.ndt_hessian;
-      const auto prepare = [&](int64_t i, Vec3f moved) {
-        return Point{moved, ndt_point_derivatives(params.ndt_derivatives, source.points[i], hessian)};
-      };
-      return linearize_voxels(m, source, T, search, threads, prepare, [&](const Point& p, uint32_t v, LinearSystem6& acc) {
-        accumulate_ndt_factor(p.moved, p.derivatives, m.means[v], m.covariances[v], params.ndt_constants, hessian, acc);
-      });
+      // The one kernel whose AVX2 build pays (8-10% of an NDT frame; VGICP and G-ICP gain nothing).
+#if defined(CANYON_CPU_AVX2_KERNELS)
+      if (active_isa() == Isa::kAvx2) return avx2::linearize_ndt(m, source, T, search, params, threads);
+#endif
+      return linearize_ndt(m, source, T, search, params, threads);
     }
   }
   throw BackendError("cpu backend: no kernel pairs this factor with this target (or the target is another backend's)");
