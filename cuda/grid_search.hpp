@@ -68,6 +68,23 @@ struct NeighborList {
   }
 };
 
+// NeighborList's interface for k = 1, in registers: a list's runtime k indexes its arrays, which puts them in
+// local memory, and the nearest-neighbour searches of every Gauss-Newton iteration pay for that.
+struct NearestNeighbor {
+  int count = 0;
+  float dist = 0.0f;
+  uint32_t index = 0;
+
+  CANYON_HD bool full() const { return count == 1; }
+  CANYON_HD float worst() const { return dist; }
+  CANYON_HD void offer(float d, uint32_t i) {
+    if (count == 1 && !neighbor_before(d, i, dist, index)) return;
+    count = 1;
+    dist = d;
+    index = i;
+  }
+};
+
 // A lower bound on the distance from q to any point whose cell is outside the block of cells within
 // Chebyshev radius r of cell c.
 CANYON_HD double distance_outside_block(Vec3f q, VoxelCoord c, int r, float inv_cell) {
@@ -92,7 +109,8 @@ CANYON_HD bool block_covers(VoxelCoord c, int r, VoxelCoord lo, VoxelCoord hi) {
          c.z + r >= hi.z;
 }
 
-CANYON_HD void visit_cell(const GridView& g, Vec3f q, VoxelCoord cell, float max_sq, NeighborList& best) {
+template <typename List>
+CANYON_HD void visit_cell(const GridView& g, Vec3f q, VoxelCoord cell, float max_sq, List& best) {
   CellRun run;
   if (!find_run(g.cells, voxel_key(cell), run)) return;
   for (uint32_t j = run.start; j < run.start + run.count; ++j) {
@@ -103,7 +121,8 @@ CANYON_HD void visit_cell(const GridView& g, Vec3f q, VoxelCoord cell, float max
 }
 
 // The cells at Chebyshev distance exactly r from c, clipped to the occupied range.
-CANYON_HD void visit_shell(const GridView& g, Vec3f q, VoxelCoord c, int r, float max_sq, NeighborList& best) {
+template <typename List>
+CANYON_HD void visit_shell(const GridView& g, Vec3f q, VoxelCoord c, int r, float max_sq, List& best) {
   const VoxelCoord lo = g.params.lo, hi = g.params.hi;
   const int x0 = c.x - r > lo.x ? c.x - r : lo.x, x1 = c.x + r < hi.x ? c.x + r : hi.x;
   const int y0 = c.y - r > lo.y ? c.y - r : lo.y, y1 = c.y + r < hi.y ? c.y + r : hi.y;
@@ -120,11 +139,12 @@ CANYON_HD void visit_shell(const GridView& g, Vec3f q, VoxelCoord c, int r, floa
   }
 }
 
-// Fills `best` (reset by the caller) with the k best points within squared distance max_sq (INFINITY: no
+// Fills `best` (a NeighborList reset by the caller, or a NearestNeighbor) with the k best points within squared distance max_sq (INFINITY: no
 // cap). Returns true when the result is exact, false when shells up to max_shell did not settle it. Grids
 // are built so that their points lie within 2^19 cells of the origin; a query beyond the key range (2^20
 // cells) is further than 2^19 cells from all of them and finds nothing.
-CANYON_HD bool search_grid(const GridView& g, Vec3f q, float max_sq, int max_shell, NeighborList& best) {
+template <typename List>
+CANYON_HD bool search_grid(const GridView& g, Vec3f q, float max_sq, int max_shell, List& best) {
   const float inv = g.params.inv_cell;
   const float limit = 1048000.0f;
   if (!(fabsf(q.x * inv) < limit && fabsf(q.y * inv) < limit && fabsf(q.z * inv) < limit)) return true;

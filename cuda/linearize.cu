@@ -25,11 +25,10 @@ __global__ void __launch_bounds__(kReduceThreads)
   const uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
   if (i < source.size) {
     const Vec3f p = source.points[i];
-    NeighborList best;
-    best.reset(1);
+    NearestNeighbor best;
     search_grid(grid_view(grid), apply(T, p), max_sq, INT_MAX, best);
     if (best.count == 1) {
-      const uint32_t j = best.index[0];
+      const uint32_t j = best.index;
       if (source.covariances) {
         accumulate_gicp_factor(T, p, source.covariances[i], target_points[j], target_covariances[j], kernel, acc);
       } else {

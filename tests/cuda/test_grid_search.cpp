@@ -117,19 +117,37 @@ TEST(GridSearch, CappedNearestMatchesTheKdTree) {
     const float max_sq = max_distance * max_distance;
     int found = 0;
     for (const Vec3f& q : queries) {
-      NeighborList best;
-      best.reset(1);
+      NearestNeighbor best;  // what G-ICP's correspondence search on the device keeps
       ASSERT_TRUE(search_grid(grid.view(), q, max_sq, 1 << 20, best));
       uint32_t j;
       float d2;
       const bool cpu_found = tree.nearest(q, max_sq, j, d2);
       ASSERT_EQ(best.count == 1, cpu_found);
       if (cpu_found) {
-        EXPECT_EQ(best.index[0], j);
+        EXPECT_EQ(best.index, j);
+        EXPECT_EQ(best.dist, d2);
         ++found;
       }
     }
     EXPECT_GT(found, 0);
+  }
+}
+
+// Every query of the lattice ties with its duplicate (and its neighbours with each other): the register-held
+// nearest keeps the lower index, as a list of one does.
+TEST(GridSearch, NearestNeighborKeepsTheListsTieOrder) {
+  const std::vector<Vec3f> cloud = lattice_cloud();
+  const HostGrid grid(cloud, 1.0f);
+  for (const Vec3f& p : cloud) {
+    for (const Vec3f q : {p, Vec3f{p.x + 0.25f, p.y, p.z}, Vec3f{p.x + 0.25f, p.y + 0.25f, p.z + 0.25f}}) {
+      NearestNeighbor nearest;
+      NeighborList list;
+      list.reset(1);
+      ASSERT_TRUE(search_grid(grid.view(), q, 0.5f, 1 << 20, nearest));
+      ASSERT_TRUE(search_grid(grid.view(), q, 0.5f, 1 << 20, list));
+      ASSERT_EQ(nearest.count, list.count);
+      if (list.count == 1) EXPECT_EQ(nearest.index, list.index[0]);
+    }
   }
 }
 
