@@ -19,9 +19,8 @@ __global__ void knn_in_grid(GridArgs grid, const Vec3f* points, uint32_t n, int 
   const uint32_t query = (blockIdx.x * blockDim.x + threadIdx.x) >> 5;
   if (query >= n) return;  // the same for the whole warp
   const unsigned lane = threadIdx.x & 31;
-  NeighborList mine;
-  WarpBest best;
-  if (warp_search_grid(grid_view(grid), points[query], k, INFINITY, kGridShells, mine, best) && best.count == k) {
+  WarpList best;
+  if (warp_search_grid(grid_view(grid), points[query], k, INFINITY, kGridShells, best) && best.count == k) {
     if (lane < unsigned(k)) out[std::size_t(query) * k + lane] = best.index;
   } else if (lane == 0) {
     fallback[atomicAdd(fallback_count, 1u)] = query;
