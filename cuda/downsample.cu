@@ -22,26 +22,26 @@ __global__ void range_filter_keys(const Vec3f* points, uint32_t n, float min_sq,
   indices[i] = i;
 }
 
-// One thread per voxel, at the first entry of its run: the run is in point order, so the double sums add
-// the points (and a sweep's point times) in the order the CPU backend adds them.
-__global__ void voxel_centroids(const uint64_t* keys, const uint32_t* indices, const uint32_t* heads,
+// One thread per voxel: the run is in point order, so the double sums add the points (and a sweep's point
+// times) in the order the CPU backend adds them. Knowing where the run ends, a thread's loads do not wait
+// on the key comparisons of a walk along the run.
+__global__ void voxel_centroids(const uint32_t* starts, const uint32_t* indices, const uint32_t* heads,
                                 const uint32_t* voxel_ids, uint32_t n, const Vec3f* points, const float* times,
                                 Vec3f* centroids, float* mean_times, HostScalars* host) {
-  const uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
-  if (i >= n) return;
-  if (i == n - 1) host->count = voxel_ids[i] + heads[i];
-  if (!heads[i]) return;
-  const uint64_t key = keys[i];
+  const uint32_t v = blockIdx.x * blockDim.x + threadIdx.x;
+  const uint32_t count = voxel_ids[n - 1] + heads[n - 1];
+  if (v == 0) host->count = count;
+  if (v >= count) return;
+  const uint32_t begin = starts[v], end = starts[v + 1];
   Vec3d sum{0, 0, 0};
   double time_sum = 0.0;
-  uint32_t j = i;
-  do {
+#pragma unroll 4
+  for (uint32_t j = begin; j < end; ++j) {
     sum = sum + cast_v3<double>(points[indices[j]]);
     if (times) time_sum += double(times[indices[j]]);
-    ++j;
-  } while (j < n && keys[j] == key);
-  centroids[voxel_ids[i]] = cast_v3<float>((1.0 / (j - i)) * sum);
-  if (times) mean_times[voxel_ids[i]] = float(time_sum / double(j - i));
+  }
+  centroids[v] = cast_v3<float>((1.0 / (end - begin)) * sum);
+  if (times) mean_times[v] = float(time_sum / double(end - begin));
 }
 
 __global__ void mark_in_range(const Vec3f* points, uint32_t n, float min_sq, float max_sq, uint32_t* keep) {
@@ -94,7 +94,10 @@ DownsampledPoints downsample(const std::shared_ptr<DeviceContext>& ctx, const Ve
     pairs = sort_by_key(ctx, std::move(pairs), n, sort_keys.end_bit());
     mark_runs(ctx, pairs.keys.data(), n, flags.data());
     exclusive_sum(ctx, flags.data(), slots.data(), n);
-    voxel_centroids<<<blocks_for(n), kThreads, 0, stream>>>(pairs.keys.data(), pairs.indices.data(), flags.data(),
+    DeviceBuffer<uint32_t> starts(ctx, n + 1, "the voxel run starts");
+    run_starts(ctx, pairs.keys.data(), flags.data(), slots.data(), n, starts.data());
+    // The voxel count is known on the device only: a thread per point bounds it.
+    voxel_centroids<<<blocks_for(n), kThreads, 0, stream>>>(starts.data(), pairs.indices.data(), flags.data(),
                                                             slots.data(), count, points, times, out.points.data(),
                                                             out.times.data(), ctx->device_scalars());
     CANYON_CUDA_CHECK_LAUNCH("voxel_centroids");

@@ -17,6 +17,16 @@ __global__ void mark_runs_kernel(const uint64_t* keys, uint32_t n, uint32_t* fla
   flags[i] = key != kInvalidVoxelKey && (i == 0 || keys[i - 1] != key) ? 1u : 0u;
 }
 
+__global__ void run_starts_kernel(const uint64_t* keys, const uint32_t* flags, const uint32_t* run_ids, uint32_t n,
+                                  uint32_t* starts) {
+  const uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
+  if (i >= n) return;
+  if (flags[i]) starts[run_ids[i]] = i;
+  if (keys[i] != kInvalidVoxelKey && (i == n - 1 || keys[i + 1] == kInvalidVoxelKey)) {
+    starts[run_ids[i] + flags[i]] = i + 1;
+  }
+}
+
 }  // namespace
 
 SortKeys sort_keys_for(float radius, float inv_cell) {
@@ -54,6 +64,13 @@ void mark_runs(const std::shared_ptr<DeviceContext>& ctx, const uint64_t* keys, 
   if (n == 0) return;
   mark_runs_kernel<<<blocks_for(n), kThreads, 0, ctx->stream()>>>(keys, uint32_t(n), flags);
   CANYON_CUDA_CHECK_LAUNCH("mark_runs_kernel");
+}
+
+void run_starts(const std::shared_ptr<DeviceContext>& ctx, const uint64_t* keys, const uint32_t* flags,
+                const uint32_t* run_ids, std::size_t n, uint32_t* starts) {
+  if (n == 0) return;
+  run_starts_kernel<<<blocks_for(n), kThreads, 0, ctx->stream()>>>(keys, flags, run_ids, uint32_t(n), starts);
+  CANYON_CUDA_CHECK_LAUNCH("run_starts_kernel");
 }
 
 void exclusive_sum(const std::shared_ptr<DeviceContext>& ctx, const uint32_t* in, uint32_t* out, std::size_t n) {

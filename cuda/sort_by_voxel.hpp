@@ -42,6 +42,12 @@ KeyedIndices sort_by_key(const std::shared_ptr<DeviceContext>& ctx, KeyedIndices
 // flags[i] = 1 where a run of equal valid keys starts in sorted keys[0, n), else 0.
 void mark_runs(const std::shared_ptr<DeviceContext>& ctx, const uint64_t* keys, std::size_t n, uint32_t* flags);
 
+// With flags from mark_runs and their exclusive_sum: starts[v] = where the v-th run starts, and
+// starts[count] = where the last run ends (invalid keys sort behind every run). n + 1 entries. A kernel that
+// reduces a run then knows its end without walking the keys.
+void run_starts(const std::shared_ptr<DeviceContext>& ctx, const uint64_t* keys, const uint32_t* flags,
+                const uint32_t* run_ids, std::size_t n, uint32_t* starts);
+
 // out[i] = in[0] + ... + in[i - 1].
 void exclusive_sum(const std::shared_ptr<DeviceContext>& ctx, const uint32_t* in, uint32_t* out, std::size_t n);
 

@@ -16,22 +16,22 @@ __global__ void voxel_map_keys(const Vec3f* points, uint32_t n, float inv_resolu
   indices[i] = i;
 }
 
-// One thread per voxel, at the first entry of its run (runs are in point order). Without covariances the
-// voxel gets NDT's statistics of its points.
-__global__ void reduce_voxels(const uint64_t* keys, const uint32_t* indices, const uint32_t* heads,
+// One thread per voxel (runs are in point order, and starts from run_starts). Without covariances the voxel
+// gets NDT's statistics of its points.
+__global__ void reduce_voxels(const uint32_t* starts, const uint32_t* indices, const uint32_t* heads,
                               const uint32_t* voxel_ids, uint32_t n, const Vec3f* points, const Sym3f* covariances,
                               float inv_resolution, NdtVoxelParams ndt, uint64_t* out_keys, Vec3f* means,
                               Sym3f* out_covariances, uint32_t* counts, CellSlot* slots, uint32_t mask,
                               uint32_t* voxel_count) {
-  const uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
-  if (i >= n) return;
-  if (i == n - 1) *voxel_count = voxel_ids[i] + heads[i];
-  if (!heads[i]) return;
-  const uint64_t key = keys[i];
+  const uint32_t v = blockIdx.x * blockDim.x + threadIdx.x;
+  const uint32_t voxels = voxel_ids[n - 1] + heads[n - 1];
+  if (v == 0) *voxel_count = voxels;
+  if (v >= voxels) return;
+  const uint32_t begin = starts[v], end = starts[v + 1];
   Vec3d sum{0, 0, 0};
   Sym3d cov{0, 0, 0, 0, 0, 0};
-  uint32_t j = i;
-  do {
+#pragma unroll 4
+  for (uint32_t j = begin; j < end; ++j) {
     const uint32_t s = indices[j];
     sum = sum + cast_v3<double>(points[s]);
     if (covariances) {
@@ -39,11 +39,9 @@ __global__ void reduce_voxels(const uint64_t* keys, const uint32_t* indices, con
     } else {
       add_outer_product(cov, points[s]);
     }
-    ++j;
-  } while (j < n && keys[j] == key);
-  const uint32_t count = j - i;
-  const uint32_t v = voxel_ids[i];
-  const uint64_t voxel = voxel_key(points[indices[i]], inv_resolution);
+  }
+  const uint32_t count = end - begin;
+  const uint64_t voxel = voxel_key(points[indices[begin]], inv_resolution);
   out_keys[v] = voxel;
   counts[v] = count;
   if (covariances) {
@@ -88,8 +86,11 @@ VoxelMapBuffers build_voxel_map(const std::shared_ptr<DeviceContext>& ctx, const
   DeviceBuffer<uint32_t> voxel_ids(ctx, n, "the voxel map's voxel ids");
   mark_runs(ctx, pairs.keys.data(), n, heads.data());
   exclusive_sum(ctx, heads.data(), voxel_ids.data(), n);
+  DeviceBuffer<uint32_t> starts(ctx, n + 1, "the voxel map's run starts");
+  run_starts(ctx, pairs.keys.data(), heads.data(), voxel_ids.data(), n, starts.data());
+  // The voxel count is known on the device only: a thread per point bounds it.
   reduce_voxels<<<blocks_for(n), kThreads, 0, stream>>>(
-      pairs.keys.data(), pairs.indices.data(), heads.data(), voxel_ids.data(), uint32_t(n), points, covariances,
+      starts.data(), pairs.indices.data(), heads.data(), voxel_ids.data(), uint32_t(n), points, covariances,
       inv_resolution, ndt, map.keys.data(), map.means.data(), map.covariances.data(), map.counts.data(), map.slots.data(), map.mask,
       map.voxel_count.data());
   CANYON_CUDA_CHECK_LAUNCH("reduce_voxels");
