@@ -13,10 +13,7 @@ Isa detect() {
   return Isa::kBaseline;
 }
 
-std::atomic<int>& forced() {
-  static std::atomic<int> value{-1};
-  return value;
-}
+std::atomic<int> forced{-1};  // an Isa, or -1: none forced
 
 }  // namespace
 
@@ -26,13 +23,13 @@ Isa supported_isa() {
 }
 
 Isa active_isa() {
-  const int f = forced().load(std::memory_order_relaxed);
+  const int f = forced.load(std::memory_order_relaxed);
   return f < 0 ? supported_isa() : Isa(f);
 }
 
 bool force_isa(Isa isa) {
   if (isa == Isa::kAvx2 && supported_isa() != Isa::kAvx2) return false;
-  forced().store(int(isa), std::memory_order_relaxed);
+  forced.store(int(isa), std::memory_order_relaxed);
   return true;
 }
 

@@ -77,7 +77,7 @@ LinearSystem6 linearize(const BackendTarget& target, const PointCloud& source, c
       });
     }
     if (params.factor == FactorKind::kNdt && vm->ndt) {
-      // The one kernel whose AVX2 build pays (8-10% of an NDT frame; VGICP and G-ICP gain nothing).
+      // The one kernel whose AVX2 build pays (6-7% of NDT's optimisation; VGICP and G-ICP gain nothing).
 #if defined(CANYON_CPU_AVX2_KERNELS)
       if (active_isa() == Isa::kAvx2) return avx2::linearize_ndt(m, source, T, search, params, threads);
 #endif

@@ -139,10 +139,11 @@ CANYON_HD void visit_shell(const GridView& g, Vec3f q, VoxelCoord c, int r, floa
   }
 }
 
-// Fills `best` (a NeighborList reset by the caller, or a NearestNeighbor) with the k best points within squared distance max_sq (INFINITY: no
-// cap). Returns true when the result is exact, false when shells up to max_shell did not settle it. Grids
-// are built so that their points lie within 2^19 cells of the origin; a query beyond the key range (2^20
-// cells) is further than 2^19 cells from all of them and finds nothing.
+// Fills `best` (a NeighborList reset by the caller, or a NearestNeighbor) with the k best points within
+// squared distance max_sq (INFINITY: no cap). Returns true when the result is exact, false when shells up
+// to max_shell did not settle it. Grids are built so that their points lie within 2^19 cells of the
+// origin; a query beyond the key range (2^20 cells) is further than 2^19 cells from all of them and finds
+// nothing.
 template <typename List>
 CANYON_HD bool search_grid(const GridView& g, Vec3f q, float max_sq, int max_shell, List& best) {
   const float inv = g.params.inv_cell;
