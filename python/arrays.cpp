@@ -1,6 +1,7 @@
 #include "python/arrays.hpp"
 
 #include <cmath>
+#include <cstring>
 
 namespace canyon::python {
 namespace {
@@ -51,6 +52,48 @@ std::size_t copy_rows(const py::array& points, const std::vector<float>& times, 
   return dropped;
 }
 
+// A float is Inf or NaN exactly when its exponent bits are all ones; in integers the loop vectorizes.
+bool all_finite(const float* values, std::size_t n) {
+  constexpr uint32_t kExponent = 0x7f800000u;
+  uint32_t nonfinite = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    uint32_t bits;
+    std::memcpy(&bits, values + i, sizeof bits);
+    nonfinite |= uint32_t((bits & kExponent) == kExponent);
+  }
+  return nonfinite == 0;
+}
+
+// A C-contiguous float32 array already has Vec3f's layout: when every row is finite (a sensor's scan, almost
+// always), one block copy; the row loop above costs ~0.5 ms for a 64k-point scan.
+bool copy_block(const py::array& points, std::vector<float>& times, PointCloud& cloud) {
+  static_assert(sizeof(Vec3f) == 3 * sizeof(float), "Vec3f is three packed floats");
+  if (!py::isinstance<py::array_t<float>>(points) || !(points.flags() & py::array::c_style)) return false;
+  const auto* values = static_cast<const float*>(points.data());
+  const std::size_t n = std::size_t(points.shape(0));
+  if (!all_finite(values, 3 * n)) return false;
+  cloud.points.resize(n);
+  std::memcpy(cloud.points.data(), values, n * sizeof(Vec3f));
+  cloud.time = std::move(times);
+  return true;
+}
+
+// (N,) seconds as float, canyon's type for a point's time, checked in one pass.
+template <typename T>
+std::vector<float> seconds_from(const py::array& times) {
+  const auto t = times.unchecked<T, 1>();
+  std::vector<float> seconds(std::size_t(t.shape(0)));
+  bool finite = true;
+  for (py::ssize_t i = 0; i < t.shape(0); ++i) {
+    finite &= std::isfinite(t(i));
+    seconds[std::size_t(i)] = float(t(i));
+  }
+  for (py::ssize_t i = 0; !finite && i < t.shape(0); ++i) {
+    if (!std::isfinite(t(i))) throw py::value_error("times: not finite at row " + std::to_string(i));
+  }
+  return seconds;
+}
+
 Eigen::Isometry3d rigid(const Eigen::Matrix4d& M, const std::string& name) {
   if (!M.allFinite()) throw py::value_error(name + ": not finite");
   if (!M.row(3).isApprox(Eigen::RowVector4d(0, 0, 0, 1))) {
@@ -73,13 +116,11 @@ CloudArgument::CloudArgument(py::handle points, py::handle times, const std::str
   const py::array p = float_array(points, name, {-1, 3}, "a Scan or an (N, 3) array");
   std::vector<float> seconds;
   if (!times.is_none()) {
-    const auto t = py::array_t<double>::ensure(
-        float_array(times, "times", {p.shape(0)}, "an (N,) array of seconds, N = " + std::to_string(p.shape(0)) + ","));
-    for (py::ssize_t i = 0; i < t.size(); ++i) {
-      if (!std::isfinite(t.at(i))) throw py::value_error("times: not finite at row " + std::to_string(i));
-      seconds.push_back(float(t.at(i)));
-    }
+    const py::array t =
+        float_array(times, "times", {p.shape(0)}, "an (N,) array of seconds, N = " + std::to_string(p.shape(0)) + ",");
+    seconds = py::isinstance<py::array_t<float>>(t) ? seconds_from<float>(t) : seconds_from<double>(t);
   }
+  if (copy_block(p, seconds, owned_)) return;
   const std::size_t dropped = py::isinstance<py::array_t<float>>(p) ? copy_rows<float>(p, seconds, owned_)
                                                                      : copy_rows<double>(p, seconds, owned_);
   if (dropped > 0) {

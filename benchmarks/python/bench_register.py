@@ -23,6 +23,8 @@ import tempfile
 import time
 import warnings
 
+import numpy as np
+
 STEADY_HEAP = {"MALLOC_MMAP_THRESHOLD_": str(32 << 20), "MALLOC_TRIM_THRESHOLD_": str(1 << 30)}
 if sys.argv[4:5] != ["glibc"] and any(os.environ.get(k) != v for k, v in STEADY_HEAP.items()):
     os.execve(sys.executable, [sys.executable, *sys.argv], {**os.environ, **STEADY_HEAP})  # glibc reads them at start
@@ -31,6 +33,7 @@ import canyon  # noqa: E402 (after the re-exec)
 
 data = pathlib.Path(sys.argv[1] if len(sys.argv) > 1 else os.environ.get("CANYON_DATA", "../shared/data"))
 repeats = int(sys.argv[2]) if len(sys.argv) > 2 else 15
+SEQUENCE_FRAMES = 40
 threads = int(sys.argv[3]) if len(sys.argv) > 3 else 2
 cli = os.environ.get("CANYON_CLI") or str(pathlib.Path(canyon.__file__).resolve().parent.parent / "bin" / "canyon")
 files = [data / "fast_gicp_pair/251370668.pcd", data / "fast_gicp_pair/251371071.pcd"]
@@ -102,6 +105,44 @@ for r in range(repeats + 2):  # two warm-up rounds
                                  second["total_ms"], add_ms, add_total)):
         rows[key].append(value)
 
+# Steady state: a simulated drive, the CLI's frame totals (frames.csv) beside Python's add_frame over the same
+# scans given as numpy arrays (points and times, copied in), from frame 5 on. Both check the pose they reach.
+drive = canyon.simulate(work / "drive", preset="canyon", frames=SEQUENCE_FRAMES, seed=3)
+sequence = canyon.open_sequence(drive)
+scans_in_order = [sequence.read(i) for i in range(len(sequence))]
+inputs = [(np.array(s.points), np.array(s.time)) for s in scans_in_order]
+
+
+def cli_sequence():
+    subprocess.run([cli, "odometry", drive, "-o", work / "seq", "--method", "gicp", "--backend", "cpu",
+                    "--threads", str(threads)], check=True, capture_output=True)
+    with open(work / "seq/frames.csv") as f:
+        totals = [float(row["total_ms"]) for row in csv.DictReader(f)]
+    return totals, np.loadtxt(work / "seq/poses_kitti.txt")[-1]
+
+
+def py_sequence():
+    odometry = canyon.Odometry(method="gicp", backend="cpu", threads=threads)
+    walls = []
+    for (points, times), stamp in zip(inputs, sequence.stamps):
+        walls.append(wall_ms(lambda: odometry.add_frame(points, times=times, stamp=stamp))[0])
+    return walls, odometry.trajectory[-1][:3].reshape(-1)
+
+
+seq_rows = {"cli frame (median of frames 5+)": [], "py add_frame (median of frames 5+)": [], "ratio": []}
+for r in range(repeats + 1):  # one warm-up round
+    if r % 2:
+        (cli_ms, cli_last), (py_ms, py_last) = cli_sequence(), py_sequence()
+    else:
+        (py_ms, py_last), (cli_ms, cli_last) = py_sequence(), cli_sequence()
+    if not np.allclose(cli_last, py_last, atol=1e-6):
+        sys.exit(f"the CLI and Python end at different poses: {cli_last} vs {py_last}")
+    if r < 1:
+        continue
+    a, b = statistics.median(cli_ms[5:]), statistics.median(py_ms[5:])
+    for key, value in zip(seq_rows, (a, b, b / a)):
+        seq_rows[key].append(value)
+
 heap = "glibc's default heap" if sys.argv[4:5] == ["glibc"] else "freed memory kept"
 print(f"real HDL-32E pair, gicp, cpu backend, {threads} threads, {heap}, {repeats} rounds, median ms (min, max)")
 for key, values in rows.items():
@@ -113,3 +154,6 @@ for a, b in (("py fresh process (numpy)", "cli register"), ("py fresh process (S
              ("py add_frame (numpy)", "cli frame 2"), ("py add_frame (numpy)", "py add_frame: its own total")):
     ratio = statistics.median(x / y for x, y in zip(rows[a], rows[b]))
     print(f"  {a} / {b}: {ratio:.3f}")
+print(f"simulated canyon drive, {SEQUENCE_FRAMES} frames, gicp, cpu backend, {threads} threads, {repeats} rounds, median ms (min, max)")
+for key, values in seq_rows.items():
+    print(f"  {key:36s} {statistics.median(values):8.3f}  ({min(values):.3f}, {max(values):.3f})")

@@ -48,6 +48,22 @@ def test_default_stamps_and_per_point_times(drive):
     np.testing.assert_allclose(odometry.stamps, [0.0, 0.1, 0.2])
 
 
+def test_arrays_with_times_give_the_scans_poses(drive):
+    """float32 arrays are copied in one block, float64 and strided ones row by row: the same poses."""
+    seq = canyon.open_sequence(drive)
+    runs = {kind: canyon.Odometry(method="gicp", backend="cpu", deskew=True) for kind in ("scan", "f32", "f64", "strided")}
+    for i in range(4):
+        scan, stamp = seq.read(i), seq.stamps[i]
+        runs["scan"].add_frame(scan, stamp=stamp)
+        runs["f32"].add_frame(np.array(scan.points), times=np.array(scan.time), stamp=stamp)
+        runs["f64"].add_frame(scan.points.astype(np.float64), times=scan.time.astype(np.float64), stamp=stamp)
+        wide = np.zeros((len(scan), 4), np.float32)
+        wide[:, :3] = scan.points
+        runs["strided"].add_frame(wide[:, :3], times=scan.time, stamp=stamp)
+    for kind in ("f32", "f64", "strided"):
+        np.testing.assert_array_equal(runs[kind].trajectory, runs["scan"].trajectory, err_msg=kind)
+
+
 def test_an_unusable_scan_leaves_the_odometry_as_it_was(drive):
     seq = canyon.open_sequence(drive)
     odometry = canyon.Odometry()
