@@ -1,6 +1,7 @@
 #include "cuda/sort_by_voxel.hpp"
 
 #include <cmath>
+#include <cub/block/block_radix_sort.cuh>
 #include <cub/device/device_radix_sort.cuh>
 #include <cub/device/device_scan.cuh>
 
@@ -27,6 +28,47 @@ __global__ void run_starts_kernel(const uint64_t* keys, const uint32_t* flags, c
   }
 }
 
+// One block sorts up to kBlockSortThreads * Items pairs in shared memory: a single launch and no scratch,
+// where the device-wide sort costs a histogram, a scan and a launch a digit, about 40 us for a few thousand
+// keys. The keys are packed (end_bit <= 32), so they are sorted as 32-bit words; kInvalidVoxelKey truncates
+// to ~0u, which no packed key reaches. Each thread loads a consecutive run (blocked), and the sort is stable,
+// so equal keys keep ascending input positions, as the device-wide sort leaves them; the padding behind n
+// sorts behind every real pair.
+constexpr int kBlockSortThreads = 512;
+
+template <int Items>
+using BlockSort = cub::BlockRadixSort<uint32_t, kBlockSortThreads, Items, uint32_t>;
+
+template <int Items>
+__global__ void __launch_bounds__(kBlockSortThreads) block_sort_kernel(uint64_t* keys, uint32_t* indices, uint32_t n,
+                                                                       int end_bit) {
+  __shared__ typename BlockSort<Items>::TempStorage temp;
+  uint32_t k[Items], v[Items];
+#pragma unroll
+  for (int i = 0; i < Items; ++i) {
+    const uint32_t j = threadIdx.x * Items + i;
+    k[i] = j < n ? uint32_t(keys[j]) : ~0u;
+    v[i] = j < n ? indices[j] : 0u;
+  }
+  BlockSort<Items>(temp).SortBlockedToStriped(k, v, 0, end_bit);
+#pragma unroll
+  for (int i = 0; i < Items; ++i) {
+    const uint32_t j = i * kBlockSortThreads + threadIdx.x;
+    if (j < n) {
+      keys[j] = k[i] == ~0u ? kInvalidVoxelKey : uint64_t(k[i]);
+      indices[j] = v[i];
+    }
+  }
+}
+
+template <int Items>
+void block_sort(const std::shared_ptr<DeviceContext>& ctx, KeyedIndices& pairs, std::size_t n, int end_bit) {
+  static_assert(sizeof(typename BlockSort<Items>::TempStorage) <= 48 * 1024, "static shared memory only");
+  block_sort_kernel<Items><<<1, kBlockSortThreads, 0, ctx->stream()>>>(pairs.keys.data(), pairs.indices.data(),
+                                                                       uint32_t(n), end_bit);
+  CANYON_CUDA_CHECK_LAUNCH("block_sort_kernel");
+}
+
 }  // namespace
 
 SortKeys sort_keys_for(float radius, float inv_cell) {
@@ -45,6 +87,16 @@ SortKeys sort_keys_for(float radius, float inv_cell) {
 
 KeyedIndices sort_by_key(const std::shared_ptr<DeviceContext>& ctx, KeyedIndices pairs, std::size_t n, int end_bit) {
   if (n < 2) return pairs;
+  // The smaller block when it holds them: a pass costs what the block holds, not n. Sixteen pairs a thread
+  // is the most that stays in registers.
+  if (end_bit <= 32 && n <= 16 * kBlockSortThreads) {
+    if (n <= 8 * kBlockSortThreads) {
+      block_sort<8>(ctx, pairs, n, end_bit);
+    } else {
+      block_sort<16>(ctx, pairs, n, end_bit);
+    }
+    return pairs;
+  }
   DeviceBuffer<uint64_t> keys_alt(ctx, n, "the voxel sort's keys");
   DeviceBuffer<uint32_t> indices_alt(ctx, n, "the voxel sort's indices");
   cub::DoubleBuffer<uint64_t> keys(pairs.keys.data(), keys_alt.data());

@@ -36,7 +36,7 @@ struct KeyedIndices {
 };
 
 // Sorts the first n pairs by key bits [0, end_bit). The buffers are taken over; the result holds the
-// sorted pairs.
+// sorted pairs. Up to 8192 pairs of packed keys (end_bit <= 32) sort in one block, more on the whole device.
 KeyedIndices sort_by_key(const std::shared_ptr<DeviceContext>& ctx, KeyedIndices pairs, std::size_t n, int end_bit);
 
 // flags[i] = 1 where a run of equal valid keys starts in sorted keys[0, n), else 0.

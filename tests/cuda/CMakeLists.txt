@@ -9,6 +9,7 @@ canyon_test(test_cuda_backend
   test_cuda_memory.cpp
   test_cuda_parity.cpp
   test_cuda_registration.cpp
+  test_voxel_sort.cpp
 )
 # The tests evaluate core/math on the host too (the search run on the host, the brute-force referee):
 # without contraction into fused multiply-adds, as both backends round.
