@@ -15,7 +15,7 @@ pybind11_add_module(canyon_python MODULE NO_EXTRAS
 )
 target_link_libraries(canyon_python PRIVATE canyon canyon_sim)
 # The static libraries' symbols stay inside the module: exported, every call between them (nanoflann's recursive
-# search among them) would go through the PLT, and a frame took 3-4% longer than in the CLI.
+# search among them) went through the PLT, and a warm register of the real pair took 0.5-3.5% longer.
 target_link_options(canyon_python PRIVATE -Wl,--exclude-libs,ALL)
 set_target_properties(canyon_python PROPERTIES OUTPUT_NAME canyon LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
 

@@ -6,6 +6,10 @@ registration of the pair is frame 1's total (preprocess, covariances, target) pl
 numpy arrays in (one copy into canyon's cloud) or Scans in (no copy). Medians of REPEATS interleaved rounds,
 and the median of the per-round ratios.
 
+Then the steady state, which is what a script feeding many frames sees: a 40-frame simulated canyon drive,
+the CLI's frame totals beside add_frame's wall clock over the same scans as numpy points and times, median of
+frames 5 on, each round checking that both end at the same pose.
+
 Every process runs with freed memory kept (glibc's MALLOC_MMAP_THRESHOLD_ and MALLOC_TRIM_THRESHOLD_, the
 values of benchmarks/registration/steady_heap.hpp), so that no side pays page faults the other does not; HEAP
 `glibc` keeps glibc's defaults, under which an array's copy can land on fresh pages (up to ~5 ms a scan here).
@@ -33,8 +37,8 @@ import canyon  # noqa: E402 (after the re-exec)
 
 data = pathlib.Path(sys.argv[1] if len(sys.argv) > 1 else os.environ.get("CANYON_DATA", "../shared/data"))
 repeats = int(sys.argv[2]) if len(sys.argv) > 2 else 15
-SEQUENCE_FRAMES = 40
 threads = int(sys.argv[3]) if len(sys.argv) > 3 else 2
+SEQUENCE_FRAMES = 40
 cli = os.environ.get("CANYON_CLI") or str(pathlib.Path(canyon.__file__).resolve().parent.parent / "bin" / "canyon")
 files = [data / "fast_gicp_pair/251370668.pcd", data / "fast_gicp_pair/251371071.pcd"]
 with warnings.catch_warnings():
@@ -105,8 +109,7 @@ for r in range(repeats + 2):  # two warm-up rounds
                                  second["total_ms"], add_ms, add_total)):
         rows[key].append(value)
 
-# Steady state: a simulated drive, the CLI's frame totals (frames.csv) beside Python's add_frame over the same
-# scans given as numpy arrays (points and times, copied in), from frame 5 on. Both check the pose they reach.
+# Steady state (see the docstring); the scans are read once, so only add_frame's own work is timed.
 drive = canyon.simulate(work / "drive", preset="canyon", frames=SEQUENCE_FRAMES, seed=3)
 sequence = canyon.open_sequence(drive)
 scans_in_order = [sequence.read(i) for i in range(len(sequence))]
