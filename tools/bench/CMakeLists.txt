@@ -1,6 +1,6 @@
 # canyon_bench: the benchmark suite behind `canyon bench` (issue 5): the plan of runs, the runs, and the
 # report computed from the runs' files. The figures come from benchmarks/report/render.py.
-add_library(canyon_bench STATIC
+add_library(canyon_bench
   bench_plan.cpp
   box_stats.cpp
   consistency.cpp

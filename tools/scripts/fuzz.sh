@@ -13,7 +13,9 @@ fi
 targets=(fuzz_pcd fuzz_ply fuzz_kitti_bin fuzz_trajectory fuzz_times_txt fuzz_config fuzz_ros1_bag fuzz_velodyne_pcap
          fuzz_mcap)
 build="$root/build-fuzz"
-cmake -S "$root" -B "$build" -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCANYON_FUZZ=ON \
+# Shared libraries and -g1 (files and lines in the findings' stacks), as in sanitize.sh: one copy of canyon on disk.
+cmake -S "$root" -B "$build" -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+      "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -g1 -DNDEBUG" -DBUILD_SHARED_LIBS=ON -DCANYON_FUZZ=ON \
       -DCANYON_CUDA=OFF -DCANYON_BUILD_TESTS=OFF -DCANYON_BUILD_BENCHMARKS=OFF >/dev/null
 cmake --build "$build" --parallel "$(nproc)" --target "${targets[@]}"
 

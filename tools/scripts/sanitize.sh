@@ -16,9 +16,12 @@ export OMP_NUM_THREADS=2
 # -O1, as the sanitizers' documentation advises: GCC at -O3 with ASan and UBSan together takes 14 minutes for
 # one Eigen-heavy file (feature_solver.cpp; 2.3 min at -O1, 1 min with either sanitizer alone), which would not
 # fit CI's 90 minutes on 2 cores. -O1 forms no fused multiply-adds, so values the tests compare exactly agree
-# with one another as they do in the normal build. -g for the findings' stacks.
-common=(-G Ninja -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -g -DNDEBUG" -DCANYON_CUDA=OFF
-        -DCANYON_BUILD_BENCHMARKS=OFF)
+# with one another as they do in the normal build. -g1 gives the findings' stacks their files and lines.
+# Shared libraries and -g1 keep the instrumented builds small. Linked statically with full -g, every ASan test
+# carried its own ~110 MB copy of the libraries, some 5 GB in all, which ran a CI machine out of disk; this
+# way the whole ASan build takes 0.73 GB.
+common=(-G Ninja -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -g1 -DNDEBUG" -DBUILD_SHARED_LIBS=ON
+        -DCANYON_CUDA=OFF -DCANYON_BUILD_BENCHMARKS=OFF)
 
 if [[ " $steps " == *" asan "* ]]; then
   # Left out: as under ASan each takes minutes, the long simulated drives and thread-count comparisons of the

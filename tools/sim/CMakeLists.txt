@@ -2,7 +2,7 @@
 # Debian's Embree 3; cities, traffic and sweeps are generated from the seed, deterministically.
 find_package(embree 3 REQUIRED)
 
-add_library(canyon_sim STATIC
+add_library(canyon_sim
   city_layout.cpp
   ego_trajectory.cpp
   handheld_motion.cpp
