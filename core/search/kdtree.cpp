@@ -54,9 +54,10 @@ class OrderedKnn {
   std::size_t size() const { return count_; }
   bool full() const { return count_ == k_; }
   bool addPoint(float d, uint32_t index) {
-    if (full() && !neighbor_before(d, index, dist_[k_ - 1], idx_[k_ - 1])) return true;
+    const uint64_t key = rank(d, index);
+    if (full() && key >= rank(dist_[k_ - 1], idx_[k_ - 1])) return true;
     int i = full() ? k_ - 1 : count_++;
-    while (i > 0 && neighbor_before(d, index, dist_[i - 1], idx_[i - 1])) {
+    while (i > 0 && key < rank(dist_[i - 1], idx_[i - 1])) {
       dist_[i] = dist_[i - 1];
       idx_[i] = idx_[i - 1];
       --i;
@@ -70,6 +71,13 @@ class OrderedKnn {
   void set_limit(float max_squared_distance) { limit_ = next_float_up(max_squared_distance); }
 
  private:
+  // neighbor_before() as one integer comparison: a squared distance is never negative (nor -0) or NaN, and
+  // such floats order as their bit patterns do.
+  static uint64_t rank(float d, uint32_t index) {
+    uint32_t bits;
+    std::memcpy(&bits, &d, sizeof(bits));
+    return uint64_t(bits) << 32 | index;
+  }
   // The next representable float above a non-negative d: nanoflann keeps only candidates strictly below
   // worstDist(), and a candidate exactly at the current worst may still win on index.
   static float next_float_up(float d) {
