@@ -1,7 +1,13 @@
 #include "core/odometry/params.hpp"
 
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
 #include <fstream>
+#include <limits>
+#include <string>
+#include <type_traits>
+#include <vector>
 
 #include "core/registration/methods.hpp"
 #include "core/types/error.hpp"
@@ -31,14 +37,58 @@ CovarianceRegularization parse_regularization(const std::string& s, const std::s
   throw InputError(source + ": covariance.regularization must be plane, min_eigenvalue or none, got '" + s + "'");
 }
 
-// Reads j[key] into out when present, with a message naming the key on a type mismatch.
+template <typename T>
+struct IsVector : std::false_type {};
+template <typename U>
+struct IsVector<std::vector<U>> : std::true_type {};
+
+// nlohmann turns a number into T with a plain cast, which cuts a fraction silently and is undefined behaviour
+// for a number beyond T's range; an empty string when `v` fits T (or is no number: nlohmann's own type check
+// then applies), else what T takes.
+template <typename T>
+std::string misfit(const json& v) {
+  if constexpr (IsVector<T>::value) {
+    if (!v.is_array()) return "";
+    for (const json& e : v) {
+      if (std::string m = misfit<typename T::value_type>(e); !m.empty()) return "a list of " + m;
+    }
+    return "";
+  } else if constexpr (std::is_integral_v<T> && !std::is_same_v<T, bool>) {
+    using Limits = std::numeric_limits<T>;
+    const std::string range = "integers from " + std::to_string(Limits::min()) + " to " + std::to_string(Limits::max());
+    if (v.is_number_unsigned()) return v.get<uint64_t>() <= uint64_t(Limits::max()) ? "" : range;
+    if (v.is_number_integer()) {
+      const int64_t x = v.get<int64_t>();
+      return x >= int64_t(Limits::min()) && (x < 0 || uint64_t(x) <= uint64_t(Limits::max())) ? "" : range;
+    }
+    if (!v.is_number_float()) return "";
+    // A whole number written as 20.0 is read as 20.
+    const double x = v.get<double>();
+    return std::trunc(x) == x && x >= double(Limits::min()) && x < double(Limits::max()) + 1.0 ? "" : range;
+  } else if constexpr (std::is_floating_point_v<T>) {
+    if (!v.is_number_float()) return "";
+    const double x = v.get<double>();
+    if (!std::isfinite(x) || std::abs(x) <= double(std::numeric_limits<T>::max())) return "";
+    char limit[32];
+    std::snprintf(limit, sizeof(limit), "%g", double(std::numeric_limits<T>::max()));
+    return std::string("numbers of magnitude up to ") + limit;
+  } else {
+    return "";
+  }
+}
+
+// Reads j[key] into out when present, with a message naming the key on a type mismatch or a number out of range.
 template <typename T>
 void read(const json& j, const char* key, T& out, const std::string& source, const std::string& prefix) {
   if (!j.contains(key)) return;
+  const json& v = j.at(key);
+  if (const std::string m = misfit<T>(v); !m.empty()) {
+    throw InputError(source + ": '" + prefix + key + "' takes " + m + ", got " + v.dump());
+  }
   try {
-    out = j.at(key).get<T>();
+    out = v.get<T>();
   } catch (const json::exception&) {
-    throw InputError(source + ": '" + prefix + key + "' has the wrong type (" + j.at(key).dump() + ")");
+    throw InputError(source + ": '" + prefix + key + "' has the wrong type (" + v.dump() + ")");
   }
 }
 
