@@ -7,7 +7,6 @@
 #include <limits>
 #include <string>
 #include <type_traits>
-#include <vector>
 
 #include "core/registration/methods.hpp"
 #include "core/types/error.hpp"
@@ -37,23 +36,12 @@ CovarianceRegularization parse_regularization(const std::string& s, const std::s
   throw InputError(source + ": covariance.regularization must be plane, min_eigenvalue or none, got '" + s + "'");
 }
 
-template <typename T>
-struct IsVector : std::false_type {};
-template <typename U>
-struct IsVector<std::vector<U>> : std::true_type {};
-
 // nlohmann turns a number into T with a plain cast, which cuts a fraction silently and is undefined behaviour
 // for a number beyond T's range; an empty string when `v` fits T (or is no number: nlohmann's own type check
-// then applies), else what T takes.
+// then applies), else what T takes. The lists (of doubles) hold any JSON number.
 template <typename T>
 std::string misfit(const json& v) {
-  if constexpr (IsVector<T>::value) {
-    if (!v.is_array()) return "";
-    for (const json& e : v) {
-      if (std::string m = misfit<typename T::value_type>(e); !m.empty()) return "a list of " + m;
-    }
-    return "";
-  } else if constexpr (std::is_integral_v<T> && !std::is_same_v<T, bool>) {
+  if constexpr (std::is_integral_v<T> && !std::is_same_v<T, bool>) {
     using Limits = std::numeric_limits<T>;
     const std::string range = "integers from " + std::to_string(Limits::min()) + " to " + std::to_string(Limits::max());
     if (v.is_number_unsigned()) return v.get<uint64_t>() <= uint64_t(Limits::max()) ? "" : range;

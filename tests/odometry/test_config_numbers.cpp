@@ -35,7 +35,7 @@ TEST(ConfigNumbers, IntegersOutOfRangeOrWithAFractionAreRefused) {
   EXPECT_NE(fraction.find("'covariance.k' takes integers"), std::string::npos) << fraction;
 }
 
-TEST(ConfigNumbers, FloatsBeyondTheirRangeAreRefusedInListsToo) {
+TEST(ConfigNumbers, FloatsBeyondTheirRangeAreRefused) {
   const std::string scalar = error_for(R"({"voxel_resolution": 1e300})");
   EXPECT_NE(scalar.find("'voxel_resolution' takes numbers of magnitude up to 3.40282e+38, got 1e+300"),
             std::string::npos) << scalar;
